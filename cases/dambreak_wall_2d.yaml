@@ -1,0 +1,23 @@
+# Zhou et al. (1999) / Buchner (2002) dam break against a vertical wall: column H = 0.6 m,
+# width 2H = 1.2 m, tank 5.366H = 3.22 m long. Wall pressure probes P1 (z = 0.16 m) and
+# P2 (z = 0.584 m) on the far wall, as in ../shared/data/buchner_2002_dambreak_wall_pressure.
+# CI: --set resolution.dp=0.02 (H/dp = 30); default H/dp = 60.
+schema_version: 1
+name: dambreak_wall_2d
+description: Dam break impact on the far wall (Buchner 2002)
+dimension: 2
+resolution: {dp: 0.01}
+time: {end: 2.0, output_interval: 0.0025}
+fluid: {density: 1000.0, gravity: 9.81}
+domain: {tank: {min: [0.0, 0.0], max: [3.22, 1.0]}}
+water:
+  - block: {min: [0.0, 0.0], max: [1.2, 0.6]}
+requests:
+  pressure:
+    - {name: P1, at: [3.22, 0.16]}
+    - {name: P2, at: [3.22, 0.584]}
+  force:
+    - {structure: tank, faces: [xmax]}
+  front: {axis: x}
+solver:
+  sph: {viscosity: {artificial: 0.01}, density_diffusion: 0.1}

@@ -1,0 +1,2 @@
+"""OpenFOAM interFoam reference plugin."""
+__version__ = "0.1.0"

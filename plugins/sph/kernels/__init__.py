@@ -1,0 +1,23 @@
+"""Numba kernels of the SPH solver: pure arrays in and out, built by make_* factories.
+
+Every factory captures its constants (dimension, h, coefficients, enabled terms) in a closure
+and returns ``numba.njit`` functions (float64, no fastmath, ``cache=False``). Per-particle
+arrays: positions/velocities (N, dim) float64 with dim 2 = (x, z) or 3 = (x, y, z), gravity
+along the last axis; scalars (N,) float64; ``kind`` (N,) integer, 0 fluid, 1 boundary.
+"""
+from .cells import CellGrid, CellList, make_cells, make_wrap
+from .eos import hydrostatic_density, make_tait, tait_B
+from .interpolate import make_interpolator
+from .rates import make_rates
+from .shepard import make_shepard
+from .smoothing import kernel_alpha, kernel_support, make_kernel
+from .timestep import make_timestep
+
+FLUID = 0
+BOUNDARY = 1
+
+__all__ = [
+    "BOUNDARY", "FLUID", "CellGrid", "CellList", "hydrostatic_density", "kernel_alpha",
+    "kernel_support", "make_cells", "make_interpolator", "make_kernel", "make_rates",
+    "make_shepard", "make_tait", "make_timestep", "make_wrap", "tait_B",
+]

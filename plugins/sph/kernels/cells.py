@@ -1,0 +1,268 @@
+"""Cell-linked list: particles binned in cells of size >= 2h (the kernel support), sorted by cell.
+
+Cells are numbered ``c = k0 + n0 * (k1 + n1 * k2)`` (axis 0 fastest), so the three cells
+``k0-1, k0, k0+1`` of one row along axis 0 are consecutive and, once particles are sorted by
+cell, their particles form ONE contiguous index range. For every cell the list therefore keeps
+the ``3**(dim-1)`` index ranges ("segments") that hold all the candidates of a particle in that
+cell (``2 * 3**(dim-1)`` when axis 0 is periodic, because a row then wraps). A gather loop is::
+
+    c = cell_of[i]
+    for s in range(segs.shape[1]):
+        for j in range(segs[c, s, 0], segs[c, s, 1]):
+            ...   # candidate j, test r_ij < 2h
+
+Workflow each time neighbours are needed (positions changed)::
+
+    grid = CellGrid(lo, hi, h, periodic_axis=None)
+    cl = grid.build(pos)            # wraps nothing, reads pos only
+    pos = pos[cl.perm]; ...         # permute EVERY per-particle array with cl.perm
+    # cl.cell_of is already in the new (sorted) order; cl.segs indexes the sorted arrays
+
+Particles outside the box ``[lo, hi)`` are clamped into the edge cells (still correct, since
+distances use true positions; the driver counts them as outside). One axis may be periodic
+with period ``L``: the cells along it tile ``[lo, lo+L)`` exactly (``n = floor(L/2h) >= 3``),
+rows wrap, and the distance vector must use the minimum image (done in the rate kernels).
+Positions on the periodic axis should be wrapped into ``[lo, lo+L)`` (``make_wrap``).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numba
+import numpy as np
+from numba import prange
+
+
+@dataclass
+class CellList:
+    """Result of ``CellGrid.build``. All integer arrays are int64.
+
+    cell_of: (N,) cell index of each particle, in the SORTED order (after applying perm).
+    perm: (N,) permutation; ``new_array = old_array[perm]`` sorts by cell (stable).
+    cell_start, cell_end: (ncell_total,) range of sorted indices of each cell.
+    segs: (ncell_total, nseg, 2) candidate index ranges of each cell's neighbourhood.
+    """
+
+    cell_of: np.ndarray
+    perm: np.ndarray
+    cell_start: np.ndarray
+    cell_end: np.ndarray
+    segs: np.ndarray
+
+
+def make_cells(dim: int, periodic_axis: int | None = None):
+    """Jitted cell-list builders for ``dim``; returns ``(build_cells, build_segments, point_cell)``.
+
+    * ``build_cells(pos, lo, inv_cell, ncell) -> (cell_of_sorted, perm, cell_start, cell_end)``
+      with ``pos`` (N, dim) float64, ``lo`` (dim,) float64, ``inv_cell`` (dim,) float64 (1/cell
+      size per axis), ``ncell`` (dim,) int64. Counting sort, stable.
+    * ``build_segments(cell_start, cell_end, ncell) -> segs`` (ncell_total, nseg, 2) int64.
+    * ``point_cell(x, lo, inv_cell, ncell) -> int`` the (clamped / wrapped) cell of a point ``x``.
+    """
+    if dim not in (2, 3):
+        raise ValueError("dim must be 2 or 3")
+    pax = -1 if periodic_axis is None else int(periodic_axis)
+    if pax >= dim:
+        raise ValueError("periodic_axis out of range")
+    DIM = dim
+    THREE = dim == 3
+    NROWS = 3 ** (dim - 1)
+    WRAP0 = pax == 0
+    NSEG = NROWS * (2 if WRAP0 else 1)
+    PAX = pax
+
+    @numba.njit(cache=False, inline="always")
+    def _axis_index(x, lo, inv, n, d):
+        k = int(math.floor((x - lo) * inv)) if x == x else 0
+        if d == PAX:
+            k = k % n
+        elif k < 0:
+            k = 0
+        elif k >= n:
+            k = n - 1
+        return k
+
+    @numba.njit(cache=False)
+    def point_cell(x, lo, inv_cell, ncell):
+        c = 0
+        stride = 1
+        for d in range(DIM):
+            k = _axis_index(x[d], lo[d], inv_cell[d], ncell[d], d)
+            c += k * stride
+            stride *= ncell[d]
+        return c
+
+    @numba.njit(cache=False, parallel=True)
+    def _cell_index(pos, lo, inv_cell, ncell, out):
+        for i in prange(pos.shape[0]):
+            c = 0
+            stride = 1
+            for d in range(DIM):
+                k = _axis_index(pos[i, d], lo[d], inv_cell[d], ncell[d], d)
+                c += k * stride
+                stride *= ncell[d]
+            out[i] = c
+
+    @numba.njit(cache=False)
+    def build_cells(pos, lo, inv_cell, ncell):
+        n = pos.shape[0]
+        ntot = 1
+        for d in range(DIM):
+            ntot *= ncell[d]
+        cell = np.empty(n, np.int64)
+        _cell_index(pos, lo, inv_cell, ncell, cell)
+        count = np.zeros(ntot, np.int64)
+        for i in range(n):
+            count[cell[i]] += 1
+        cell_start = np.empty(ntot, np.int64)
+        cell_end = np.empty(ntot, np.int64)
+        acc = 0
+        for c in range(ntot):
+            cell_start[c] = acc
+            acc += count[c]
+            cell_end[c] = acc
+        fill = cell_start.copy()
+        perm = np.empty(n, np.int64)
+        cell_sorted = np.empty(n, np.int64)
+        for i in range(n):
+            c = cell[i]
+            k = fill[c]
+            perm[k] = i
+            cell_sorted[k] = c
+            fill[c] = k + 1
+        return cell_sorted, perm, cell_start, cell_end
+
+    @numba.njit(cache=False, parallel=True)
+    def build_segments(cell_start, cell_end, ncell):
+        n0 = ncell[0]
+        n1 = ncell[1]
+        n2 = ncell[2] if THREE else 1
+        ntot = n0 * n1 * n2
+        segs = np.zeros((ntot, NSEG, 2), np.int64)
+        for c in prange(ntot):
+            k0 = c % n0
+            rest = c // n0
+            k1 = rest % n1
+            k2 = rest // n1
+            for row in range(NROWS):
+                o1 = row % 3 - 1
+                o2 = row // 3 - 1
+                j1 = k1 + o1
+                if PAX == 1:
+                    j1 = j1 % n1
+                elif j1 < 0 or j1 >= n1:
+                    continue
+                base = j1 * n0
+                if THREE:
+                    j2 = k2 + o2
+                    if PAX == 2:
+                        j2 = j2 % n2
+                    elif j2 < 0 or j2 >= n2:
+                        continue
+                    base += j2 * n0 * n1
+                if WRAP0:
+                    s = 2 * row
+                    if k0 == 0:
+                        segs[c, s, 0] = cell_start[base]
+                        segs[c, s, 1] = cell_end[base + 1]
+                        segs[c, s + 1, 0] = cell_start[base + n0 - 1]
+                        segs[c, s + 1, 1] = cell_end[base + n0 - 1]
+                    elif k0 == n0 - 1:
+                        segs[c, s, 0] = cell_start[base + n0 - 2]
+                        segs[c, s, 1] = cell_end[base + n0 - 1]
+                        segs[c, s + 1, 0] = cell_start[base]
+                        segs[c, s + 1, 1] = cell_end[base]
+                    else:
+                        segs[c, s, 0] = cell_start[base + k0 - 1]
+                        segs[c, s, 1] = cell_end[base + k0 + 1]
+                else:
+                    x0 = k0 - 1 if k0 > 0 else 0
+                    x1 = k0 + 1 if k0 < n0 - 1 else n0 - 1
+                    segs[c, row, 0] = cell_start[base + x0]
+                    segs[c, row, 1] = cell_end[base + x1]
+        return segs
+
+    return build_cells, build_segments, point_cell
+
+
+def make_wrap(axis: int, lo: float, period: float):
+    """Jitted ``wrap(pos)``: in place, maps ``pos[:, axis]`` into ``[lo, lo + period)``."""
+    AX = int(axis)
+    LO = float(lo)
+    L = float(period)
+
+    @numba.njit(cache=False, parallel=True)
+    def wrap(pos):
+        for i in prange(pos.shape[0]):
+            x = pos[i, AX] - LO
+            if x < 0.0 or x >= L:
+                x = x - L * math.floor(x / L)
+                if x >= L:
+                    x = 0.0
+                pos[i, AX] = LO + x
+
+    return wrap
+
+
+class CellGrid:
+    """The cell geometry of a box ``[lo, hi)`` for support ``2h`` and its jitted builders.
+
+    Attributes: ``dim``, ``lo`` (dim,) float64, ``ncell`` (dim,) int64, ``inv_cell`` (dim,)
+    float64, ``cell_size`` (dim,) float64, ``periodic_axis`` (int or None), ``period``.
+    """
+
+    def __init__(self, lo, hi, h, *, periodic_axis=None, period=None, cell_size=None):
+        lo = np.asarray(lo, np.float64).copy()
+        hi = np.asarray(hi, np.float64).copy()
+        dim = lo.shape[0]
+        if dim not in (2, 3) or hi.shape != lo.shape:
+            raise ValueError("lo and hi must both have 2 or 3 components")
+        size = 2.0 * float(h) if cell_size is None else float(cell_size)
+        if size < 2.0 * float(h) * (1.0 - 1e-12):
+            raise ValueError("cell size must be at least the kernel support 2h")
+        ncell = np.empty(dim, np.int64)
+        csize = np.empty(dim, np.float64)
+        for d in range(dim):
+            if periodic_axis is not None and d == periodic_axis:
+                if period is None:
+                    raise ValueError("a periodic axis needs its period")
+                n = int(math.floor(period / size * (1.0 + 1e-12)))
+                if n < 3:
+                    raise ValueError(f"periodic axis needs at least 3 cells of size >= 2h; "
+                                     f"period {period} gives {n}")
+                ncell[d] = n
+                csize[d] = period / n
+                hi[d] = lo[d] + period
+            else:
+                ext = max(hi[d] - lo[d], size)
+                ncell[d] = max(1, int(math.ceil(ext / size - 1e-9)))
+                csize[d] = size
+        self.dim = dim
+        self.h = float(h)
+        self.lo = lo
+        self.hi = hi
+        self.ncell = ncell
+        self.cell_size = csize
+        self.inv_cell = 1.0 / csize
+        self.periodic_axis = periodic_axis
+        self.period = None if periodic_axis is None else float(period)
+        self.ncell_total = int(np.prod(ncell))
+        self._build_cells, self._build_segments, self.point_cell = make_cells(dim, periodic_axis)
+        self.wrap = (None if periodic_axis is None
+                     else make_wrap(periodic_axis, lo[periodic_axis], period))
+
+    def build(self, pos: np.ndarray) -> CellList:
+        """Bin ``pos`` (N, dim) float64 and return the sorted cell list (pos is not modified)."""
+        cell_of, perm, cs, ce = self._build_cells(pos, self.lo, self.inv_cell, self.ncell)
+        segs = self._build_segments(cs, ce, self.ncell)
+        return CellList(cell_of, perm, cs, ce, segs)
+
+    def outside(self, pos: np.ndarray) -> np.ndarray:
+        """Boolean mask of particles outside the box (periodic axis never counts)."""
+        m = np.zeros(pos.shape[0], bool)
+        for d in range(self.dim):
+            if d == self.periodic_axis:
+                continue
+            m |= (pos[:, d] < self.lo[d]) | (pos[:, d] >= self.hi[d])
+        return m

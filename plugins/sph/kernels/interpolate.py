@@ -1,0 +1,155 @@
+"""SPH interpolation at arbitrary points (probes) and free-surface elevation (gauges).
+
+Both use FLUID particles only, as DualSPHysics' MeasureTool.
+
+``make_interpolator(dim, kernel_kind, h, periodic_axis=None, period=None)`` returns
+``(sample_points, kernel_sum_points, elevation)``, all jitted and parallel over points:
+
+* ``sample_points(points, pos, vel, rho, press, mass, kind, segs, lo, inv_cell, ncell,
+  kc_limit, p_out, v_out, ksum_out)``: points (P, dim) float64. With
+  ``S = sum_b (m_b/rho_b) W(|x - r_b|)`` (the kernel sum, written to ksum_out (P,)),
+  ``p_out[k] = sum_b P_b W_b (m_b/rho_b) / S`` and ``v_out[k, :]`` likewise (Shepard-normalised),
+  or 0 where ``S < kc_limit`` (a dry point: DualSPHysics' KClimit, default 0.5, with its dummy
+  value 0). ``p_out`` (P,), ``v_out`` (P, dim) float64.
+* ``kernel_sum_points(points, pos, rho, mass, kind, segs, lo, inv_cell, ncell, out)``: S only.
+* ``elevation(gauges, z0, z1, dz, pos, rho, mass, kind, segs, lo, inv_cell, ncell, threshold,
+  out)``: gauges (G, dim-1) float64 = the horizontal position (x) or (x, y) of each vertical
+  line; z0, z1 (G,) float64 the bottom (bed) and top of the scan; dz the scan step (dp/2).
+  S is sampled at z0, z0+dz, ... <= z1; ``out[g]`` (G,) is the highest z where S >= threshold
+  (0.5), refined by linear interpolation of S to the crossing with the next (dry) sample;
+  z0 when no sample is wet; z1 when the top sample is wet.
+
+``lo, inv_cell, ncell`` are ``CellGrid.lo, .inv_cell, .ncell``; ``segs`` is ``CellList.segs`` of
+the current (sorted) particle arrays. Points outside the grid box are clamped into the edge
+cells (correct: distances use true positions).
+"""
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+from numba import prange
+
+from .cells import make_cells
+from .smoothing import make_kernel
+
+
+def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
+                      periodic_axis: int | None = None, period: float | None = None):
+    w_ker, _ = make_kernel(kernel_kind, dim, h)
+    _, _, point_cell = make_cells(dim, periodic_axis)
+    THREE = dim == 3
+    ZA = dim - 1
+    SUPP2 = (2.0 * float(h)) ** 2
+    PERIODIC = periodic_axis is not None
+    PAX = int(periodic_axis) if PERIODIC else -1
+    PER = float(period) if PERIODIC else 1.0
+    INV_PER = 1.0 / PER
+
+    @numba.njit(cache=False)
+    def _gather(x, y, z, pos, vel, rho, press, mass, kind, segs, c, want_values, vacc):
+        """Returns (S, sum P W V); adds sum v W V into vacc when want_values."""
+        ksum = 0.0
+        psum = 0.0
+        for s in range(segs.shape[1]):
+            for j in range(segs[c, s, 0], segs[c, s, 1]):
+                if kind[j] != 0:
+                    continue
+                dx = x - pos[j, 0]
+                dz = z - pos[j, ZA]
+                dy = y - pos[j, 1] if THREE else 0.0
+                if PERIODIC:
+                    if PAX == 0:
+                        dx -= PER * math.floor(dx * INV_PER + 0.5)
+                    elif PAX == ZA:
+                        dz -= PER * math.floor(dz * INV_PER + 0.5)
+                    else:
+                        dy -= PER * math.floor(dy * INV_PER + 0.5)
+                r2 = dx * dx + dz * dz
+                if THREE:
+                    r2 += dy * dy
+                if r2 >= SUPP2:
+                    continue
+                wv = w_ker(math.sqrt(r2)) * mass[j] / rho[j]
+                ksum += wv
+                if want_values:
+                    psum += press[j] * wv
+                    for d in range(vacc.shape[0]):
+                        vacc[d] += vel[j, d] * wv
+        return ksum, psum
+
+    @numba.njit(cache=False, parallel=True)
+    def sample_points(points, pos, vel, rho, press, mass, kind, segs, lo, inv_cell, ncell,
+                      kc_limit, p_out, v_out, ksum_out):
+        for k in prange(points.shape[0]):
+            x = points[k, 0]
+            z = points[k, ZA]
+            y = points[k, 1] if THREE else 0.0
+            c = point_cell(points[k], lo, inv_cell, ncell)
+            vacc = np.zeros(pos.shape[1])
+            ksum, psum = _gather(x, y, z, pos, vel, rho, press, mass, kind, segs, c, True, vacc)
+            ksum_out[k] = ksum
+            if ksum >= kc_limit and ksum > 0.0:
+                p_out[k] = psum / ksum
+                for d in range(pos.shape[1]):
+                    v_out[k, d] = vacc[d] / ksum
+            else:
+                p_out[k] = 0.0
+                for d in range(pos.shape[1]):
+                    v_out[k, d] = 0.0
+
+    @numba.njit(cache=False, parallel=True)
+    def kernel_sum_points(points, pos, rho, mass, kind, segs, lo, inv_cell, ncell, out):
+        dummy = np.zeros(0)
+        for k in prange(points.shape[0]):
+            x = points[k, 0]
+            z = points[k, ZA]
+            y = points[k, 1] if THREE else 0.0
+            c = point_cell(points[k], lo, inv_cell, ncell)
+            ksum, _ = _gather(x, y, z, pos, pos, rho, rho, mass, kind, segs, c, False, dummy)
+            out[k] = ksum
+
+    @numba.njit(cache=False, parallel=True)
+    def elevation(gauges, z0, z1, dz, pos, rho, mass, kind, segs, lo, inv_cell, ncell,
+                  threshold, out):
+        ng = gauges.shape[0]
+        nz = 1
+        for g in range(ng):
+            m = int(math.floor((z1[g] - z0[g]) / dz + 1e-9)) + 1
+            if m > nz:
+                nz = m
+        ks = np.zeros((ng, nz))
+        dummy = np.zeros(0)
+        for t in prange(ng * nz):
+            g = t // nz
+            k = t % nz
+            z = z0[g] + k * dz
+            if z > z1[g] + 1e-12 * dz:
+                ks[g, k] = -1.0
+                continue
+            x = gauges[g, 0]
+            y = gauges[g, 1] if THREE else 0.0
+            p = np.empty(pos.shape[1])
+            p[0] = x
+            if THREE:
+                p[1] = y
+            p[ZA] = z
+            c = point_cell(p, lo, inv_cell, ncell)
+            s, _ = _gather(x, y, z, pos, pos, rho, rho, mass, kind, segs, c, False, dummy)
+            ks[g, k] = s
+        for g in range(ng):
+            top = -1
+            for k in range(nz):
+                if ks[g, k] >= threshold:
+                    top = k
+            if top < 0:
+                out[g] = z0[g]
+            elif top == nz - 1 or ks[g, top + 1] < 0.0:
+                out[g] = min(z0[g] + top * dz, z1[g])
+            else:
+                a = ks[g, top]
+                b = ks[g, top + 1]
+                out[g] = z0[g] + dz * (top + (a - threshold) / (a - b))
+
+    return sample_points, kernel_sum_points, elevation

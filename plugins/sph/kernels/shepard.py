@@ -1,0 +1,70 @@
+"""Shepard density filter (zeroth-order density re-initialisation), as DualSPHysics.
+
+``make_shepard(dim, kernel_kind, h, periodic_axis=None, period=None)`` returns jitted
+``shepard(pos, rho, mass, kind, cell_of, segs, rho_out)``: for FLUID a,
+
+    rho_a <- sum_b m_b W_ab / sum_b (m_b / rho_b) W_ab,   b = fluid neighbours of a, self included;
+
+boundary particles are copied unchanged. ``rho_out`` (N,) float64 must not alias ``rho``.
+Apply every N steps (the thesis used 30) after a cell build.
+"""
+from __future__ import annotations
+
+import math
+
+import numba
+from numba import prange
+
+from .smoothing import make_kernel
+
+
+def make_shepard(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
+                 periodic_axis: int | None = None, period: float | None = None):
+    w_ker, _ = make_kernel(kernel_kind, dim, h)
+    THREE = dim == 3
+    ZA = dim - 1
+    SUPP2 = (2.0 * float(h)) ** 2
+    W0 = w_ker(0.0)
+    PERIODIC = periodic_axis is not None
+    PAX = int(periodic_axis) if PERIODIC else -1
+    PER = float(period) if PERIODIC else 1.0
+    INV_PER = 1.0 / PER
+
+    @numba.njit(cache=False, parallel=True)
+    def shepard(pos, rho, mass, kind, cell_of, segs, rho_out):
+        nseg = segs.shape[1]
+        for i in prange(pos.shape[0]):
+            if kind[i] != 0:
+                rho_out[i] = rho[i]
+                continue
+            xi = pos[i, 0]
+            zi = pos[i, ZA]
+            yi = pos[i, 1] if THREE else 0.0
+            num = mass[i] * W0
+            den = mass[i] / rho[i] * W0
+            c = cell_of[i]
+            for s in range(nseg):
+                for j in range(segs[c, s, 0], segs[c, s, 1]):
+                    if kind[j] != 0 or j == i:
+                        continue
+                    dx = xi - pos[j, 0]
+                    dz = zi - pos[j, ZA]
+                    dy = yi - pos[j, 1] if THREE else 0.0
+                    if PERIODIC:
+                        if PAX == 0:
+                            dx -= PER * math.floor(dx * INV_PER + 0.5)
+                        elif PAX == ZA:
+                            dz -= PER * math.floor(dz * INV_PER + 0.5)
+                        else:
+                            dy -= PER * math.floor(dy * INV_PER + 0.5)
+                    r2 = dx * dx + dz * dz
+                    if THREE:
+                        r2 += dy * dy
+                    if r2 >= SUPP2:
+                        continue
+                    wk = mass[j] * w_ker(math.sqrt(r2))
+                    num += wk
+                    den += wk / rho[j]
+            rho_out[i] = num / den
+
+    return shepard

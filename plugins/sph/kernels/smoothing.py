@@ -1,0 +1,97 @@
+"""Smoothing kernels (Wendland C2 quintic, cubic spline) in 2-D and 3-D.
+
+``make_kernel(kind, dim, h)`` returns two jitted scalar functions of the distance ``r``:
+
+* ``w(r)``: the kernel value W(r, h);
+* ``f(r)``: ``(dW/dr) / r``, so that ``grad_a W_ab = f(r_ab) * (r_a - r_b)``.
+
+Both kernels have compact support ``2h`` (``q = r/h`` in ``[0, 2]``). The normalisation
+constants are DualSPHysics' (Crespo et al. 2015, CPC 187): Wendland
+``alpha_D = 7/(4 pi h^2)`` (2-D), ``21/(16 pi h^3)`` (3-D); cubic spline
+``alpha_D = 10/(7 pi h^2)`` (2-D), ``1/(pi h^3)`` (3-D). The cubic spline is used without
+DualSPHysics' tensile correction.
+"""
+from __future__ import annotations
+
+import math
+
+import numba
+
+KINDS = ("wendland", "cubic")
+SUPPORT_FACTOR = 2.0  # support radius = SUPPORT_FACTOR * h for both kernels
+
+
+def kernel_alpha(kind: str, dim: int, h: float) -> float:
+    """The normalisation constant alpha_D of the kernel."""
+    if dim not in (2, 3):
+        raise ValueError(f"dim must be 2 or 3, not {dim!r}")
+    if kind == "wendland":
+        return 7.0 / (4.0 * math.pi * h * h) if dim == 2 else 21.0 / (16.0 * math.pi * h**3)
+    if kind == "cubic":
+        return 10.0 / (7.0 * math.pi * h * h) if dim == 2 else 1.0 / (math.pi * h**3)
+    raise ValueError(f"unknown kernel {kind!r}; expected one of {KINDS}")
+
+
+def kernel_support(h: float) -> float:
+    """Support radius (2h) of every kernel here."""
+    return SUPPORT_FACTOR * h
+
+
+def make_kernel(kind: str = "wendland", dim: int = 2, h: float = 1.0):
+    """Return ``(w, f)``: jitted ``w(r)`` and ``f(r) = (dW/dr)/r`` for the kernel ``kind``.
+
+    ``r`` is a float64 distance >= 0; both return 0 for ``r >= 2h``. ``f`` is finite at r = 0.
+    """
+    alpha = kernel_alpha(kind, dim, h)
+    h = float(h)
+    inv_h = 1.0 / h
+    inv_h2 = 1.0 / (h * h)
+
+    if kind == "wendland":
+        # W = a (1 - q/2)^4 (2q + 1); dW/dr = -5 a q (1 - q/2)^3 / h; f = -5 a (1 - q/2)^3 / h^2
+        c_f = -5.0 * alpha * inv_h2
+
+        @numba.njit(cache=False, fastmath=False)
+        def w(r):
+            q = r * inv_h
+            if q >= 2.0:
+                return 0.0
+            t = 1.0 - 0.5 * q
+            t2 = t * t
+            return alpha * t2 * t2 * (2.0 * q + 1.0)
+
+        @numba.njit(cache=False, fastmath=False)
+        def f(r):
+            q = r * inv_h
+            if q >= 2.0:
+                return 0.0
+            t = 1.0 - 0.5 * q
+            return c_f * t * t * t
+
+    elif kind == "cubic":
+        # W = a (1 - 1.5 q^2 + 0.75 q^3) for q < 1, a 0.25 (2 - q)^3 for 1 <= q < 2
+        a_f = alpha * inv_h2
+
+        @numba.njit(cache=False, fastmath=False)
+        def w(r):
+            q = r * inv_h
+            if q >= 2.0:
+                return 0.0
+            if q < 1.0:
+                return alpha * (1.0 - 1.5 * q * q + 0.75 * q * q * q)
+            t = 2.0 - q
+            return alpha * 0.25 * t * t * t
+
+        @numba.njit(cache=False, fastmath=False)
+        def f(r):
+            q = r * inv_h
+            if q >= 2.0:
+                return 0.0
+            if q < 1.0:
+                return a_f * (-3.0 + 2.25 * q)
+            t = 2.0 - q
+            return -0.75 * a_f * t * t / q
+
+    else:
+        raise ValueError(f"unknown kernel {kind!r}; expected one of {KINDS}")
+    return w, f

@@ -1,0 +1,465 @@
+"""SPH numerics kernels against plain numpy references (brute force O(N^2), ~200 particles)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy import integrate
+
+from tsunamicase_sph.kernels import (
+    CellGrid, hydrostatic_density, kernel_alpha, make_interpolator, make_kernel, make_rates,
+    make_shepard, make_tait, make_timestep, tait_B,
+)
+
+KINDS = ["wendland", "cubic"]
+RNG = np.random.default_rng(12345)
+
+
+# ----------------------------------------------------------------------------- references
+
+def ref_kernel(kind, dim, h, r):
+    a = kernel_alpha(kind, dim, h)
+    q = np.asarray(r, float) / h
+    if kind == "wendland":
+        w = np.where(q < 2, a * (1 - q / 2) ** 4 * (2 * q + 1), 0.0)
+        dw = np.where(q < 2, -5 * a * q * (1 - q / 2) ** 3 / h, 0.0)
+    else:
+        w = np.where(q < 1, a * (1 - 1.5 * q**2 + 0.75 * q**3),
+                     np.where(q < 2, a * 0.25 * (2 - q) ** 3, 0.0))
+        dw = np.where(q < 1, a * (-3 * q + 2.25 * q**2) / h,
+                      np.where(q < 2, -0.75 * a * (2 - q) ** 2 / h, 0.0))
+    return w, dw
+
+
+def pair_geometry(pos, pax=None, period=None, h=None):
+    d = pos[:, None, :] - pos[None, :, :]
+    if pax is not None:
+        d[..., pax] -= period * np.floor(d[..., pax] / period + 0.5)
+    r2 = (d**2).sum(-1)
+    return d, r2
+
+
+def ref_rates(pos, vel, rho, press, mass, kind, *, dim, kk, h, rho0, c0, g, alpha, sps, nu, dp,
+              diffusion, delta, gamma, xsph, pax=None, period=None):
+    n = len(pos)
+    d, r2 = pair_geometry(pos, pax, period)
+    r = np.sqrt(r2)
+    eye = np.eye(n, dtype=bool)
+    inside = (r2 < (2 * h) ** 2) & ~eye
+    fluid = kind == 0
+    w, dw = ref_kernel(kk, dim, h, r)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        f = np.where(inside, dw / np.where(r > 0, r, 1), 0.0)
+    w = np.where(inside, w, 0.0)
+    # boundary a interacts with fluid b only
+    pair = inside & (fluid[:, None] | fluid[None, :])
+    f = np.where(pair, f, 0.0)
+    w = np.where(pair, w, 0.0)
+    grad = f[..., None] * d                       # grad_a W_ab
+    dv = vel[:, None, :] - vel[None, :, :]
+    dot = (dv * d).sum(-1)
+    eta2 = 0.01 * h * h
+    mb = mass[None, :]
+    drho = (mb * dot * f).sum(1)
+    mu = np.where(pair, np.abs(h * dot / (r2 + eta2)), 0.0).max(1)
+    pr = press / rho**2
+    pab = pr[:, None] + pr[None, :]
+    if alpha is not None:
+        rbar = 0.5 * (rho[:, None] + rho[None, :])
+        pab = pab + np.where(dot < 0, -alpha * c0 * h * dot / (r2 + eta2) / rbar, 0.0)
+    acc = -(mb[..., None] * pab[..., None] * grad).sum(1)
+    ff = fluid[:, None] & fluid[None, :]
+    if sps:
+        lam = mb * 4 * nu * f * r2 / ((r2 + eta2) * (rho[:, None] + rho[None, :]))
+        acc += (lam[..., None] * dv).sum(1)
+        vol = mass / rho
+        # velocity gradient gv[a, i, j] = sum_b V_b (v_b - v_a)_i dW/dx_j
+        gv = np.einsum("b,abi,abj->aij", vol, -dv, grad * inside[..., None])
+        gv[~fluid] = 0.0
+        S = 0.5 * (gv + np.swapaxes(gv, 1, 2))
+        ss = 2 * (S**2).sum((1, 2))                 # = prr
+        smag = (0.12 * dp) ** 2
+        blin = (2 / 3) * 0.0066 * dp**2
+        nut = smag * np.sqrt(ss)
+        div = np.trace(gv, axis1=1, axis2=2)
+        iso = -((2 / 3) * nut * div + blin * ss)
+        tau = (2 * nut[:, None, None] * S + iso[:, None, None] * np.eye(dim)) / rho[:, None, None]
+        tau[~fluid] = 0.0
+        tsum = tau[:, None] + tau[None, :]
+        acc += np.einsum("ab,abij,abj->ai", mb * ff, tsum, grad)
+    acc[~fluid] = 0.0
+    acc[fluid] += g
+    if diffusion is not None:
+        vb = (mass / rho)[None, :]
+        rdot = f * r2
+        if diffusion == "molteni":
+            term = 2 * delta * h * c0 * vb * (rho[:, None] - rho[None, :]) * rdot / (r2 + eta2)
+        else:
+            B = tait_B(rho0, c0, gamma)
+            zab = d[..., -1]
+            rh = rho0 * ((1 + rho0 * abs(g[-1]) * zab / B) ** (1 / gamma) - 1)
+            term = -2 * delta * h * c0 * vb * ((rho[None, :] - rho[:, None]) - rh) * rdot / (r2 + eta2)
+        drho += np.where(ff, term, 0.0).sum(1)
+    xs = None
+    if xsph is not None:
+        wf = np.where(ff, mb * w / (0.5 * (rho[:, None] + rho[None, :])), 0.0)
+        xs = xsph * (wf[..., None] * (-dv)).sum(1)
+        xs[~fluid] = 0.0
+    return acc, drho, mu, xs
+
+
+def random_cloud(dim, n=200, dp=0.01, pax=None, seed=0):
+    """A jittered lattice block of particles with a boundary layer at the bottom."""
+    rng = np.random.default_rng(seed)
+    side = int(round(n ** (1 / dim)))
+    axes = [np.arange(side) * dp for _ in range(dim)]
+    grid = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, dim)
+    pos = grid + rng.uniform(-0.2, 0.2, grid.shape) * dp
+    n = len(pos)
+    kind = np.zeros(n, np.int8)
+    kind[grid[:, -1] < 1.5 * dp] = 1
+    vel = rng.normal(0, 0.3, (n, dim))
+    vel[kind == 1] = rng.normal(0, 0.05, (int((kind == 1).sum()), dim))
+    rho = 1000.0 * (1 + rng.uniform(-0.01, 0.01, n))
+    mass = 1000.0 * dp**dim * (1 + rng.uniform(-0.05, 0.05, n))
+    return pos, vel, rho, mass, kind, side * dp
+
+
+def sorted_system(pos, h, lo, hi, pax=None, period=None, *arrays):
+    grid = CellGrid(lo, hi, h, periodic_axis=pax, period=period)
+    cl = grid.build(pos)
+    out = [a[cl.perm] for a in (pos,) + arrays]
+    return grid, cl, out
+
+
+# ----------------------------------------------------------------------------- smoothing
+
+@pytest.mark.parametrize("kind", KINDS)
+@pytest.mark.parametrize("dim", [2, 3])
+def test_kernel_matches_reference_and_integrates_to_one(kind, dim):
+    h = 0.013
+    w, f = make_kernel(kind, dim, h)
+    r = np.linspace(0, 2.2 * h, 301)
+    wr, dwr = ref_kernel(kind, dim, h, r)
+    np.testing.assert_allclose([w(x) for x in r], wr, rtol=1e-13, atol=1e-12 * wr.max())
+    fr = np.array([f(x) for x in r[1:]])
+    np.testing.assert_allclose(fr * r[1:], dwr[1:], rtol=1e-12, atol=1e-9 * abs(dwr).max())
+    assert np.isfinite(f(0.0))
+    # f = (dW/dr)/r against a finite difference of w
+    x = np.linspace(0.05 * h, 1.95 * h, 50)
+    eps = 1e-7 * h
+    fd = np.array([(w(t + eps) - w(t - eps)) / (2 * eps) for t in x]) / x
+    np.testing.assert_allclose([f(t) for t in x], fd, rtol=1e-5, atol=1e-6 * abs(fd).max())
+    # radial integral: 2 pi int W r dr (2-D), 4 pi int W r^2 dr (3-D)
+    shell = (lambda t: 2 * math.pi * t) if dim == 2 else (lambda t: 4 * math.pi * t * t)
+    tot = integrate.quad(lambda t: w(t) * shell(t), 0, 2 * h, points=[h], epsabs=1e-13)[0]
+    assert tot == pytest.approx(1.0, abs=1e-9)
+
+
+@pytest.mark.parametrize("kind", KINDS)
+@pytest.mark.parametrize("dim", [2, 3])
+@pytest.mark.parametrize("h_over_dp", [1.0, 1.2 * math.sqrt(2), 2.0])
+def test_kernel_lattice_sum_and_gradient_symmetry(kind, dim, h_over_dp):
+    dp = 0.01
+    h = h_over_dp * dp
+    w, f = make_kernel(kind, dim, h)
+    k = np.arange(-5, 6)
+    lat = np.stack(np.meshgrid(*([k] * dim), indexing="ij"), -1).reshape(-1, dim) * dp
+    x0 = np.full(dim, 0.37 * dp)         # an off-lattice point too
+    for centre in (np.zeros(dim), x0):
+        rv = centre - lat
+        r = np.sqrt((rv**2).sum(1))
+        s = sum(w(t) for t in r) * dp**dim
+        assert s == pytest.approx(1.0, abs=0.02 if h_over_dp < 1.1 else 4e-3)
+    # gradient: grad_a W_ab = -grad_b W_ba, and sum over the symmetric lattice vanishes
+    rv = -lat
+    r = np.sqrt((rv**2).sum(1))
+    g_ab = np.array([f(t) for t in r])[:, None] * rv
+    g_ba = np.array([f(t) for t in r])[:, None] * (-rv)
+    np.testing.assert_array_equal(g_ab, -g_ba)
+    assert np.abs(g_ab.sum(0)).max() < 1e-9 * np.abs(g_ab).max()
+    # the kernel-gradient moment: sum (r_b - r_a) x grad_a W V_b = identity
+    mom = np.einsum("bi,bj->ij", lat, g_ab) * dp**dim
+    np.testing.assert_allclose(mom, np.eye(dim), atol=0.03 if h_over_dp < 1.1 else 5e-3)
+
+
+def test_unknown_kernel_rejected():
+    with pytest.raises(ValueError):
+        make_kernel("gaussian", 2, 1.0)
+    with pytest.raises(ValueError):
+        make_kernel("wendland", 1, 1.0)
+
+
+# ----------------------------------------------------------------------------- cells
+
+@pytest.mark.parametrize("dim,pax", [(2, None), (3, None), (2, 0), (2, 1), (3, 1), (3, 0), (3, 2)])
+def test_cell_list_finds_exactly_the_neighbours(dim, pax):
+    rng = np.random.default_rng(7)
+    h = 0.05
+    lo = np.zeros(dim)
+    hi = np.full(dim, 0.7)
+    period = 0.7 if pax is not None else None
+    n = 400 if dim == 2 else 900
+    pos = rng.uniform(-0.1, 0.8, (n, dim))
+    if pax is not None:
+        pos[:, pax] = rng.uniform(0, period, n)
+    grid = CellGrid(lo, hi, h, periodic_axis=pax, period=period)
+    cl = grid.build(pos)
+    assert sorted(cl.perm) == list(range(n))
+    sp = pos[cl.perm]
+    # cell_of is sorted, consistent with cell_start/end
+    assert np.all(np.diff(cl.cell_of) >= 0)
+    for c in np.unique(cl.cell_of):
+        idx = np.nonzero(cl.cell_of == c)[0]
+        assert cl.cell_start[c] == idx[0] and cl.cell_end[c] == idx[-1] + 1
+    d, r2 = pair_geometry(sp, pax, period)
+    near = r2 < (2 * h) ** 2
+    for i in range(n):
+        c = cl.cell_of[i]
+        cand = np.concatenate([np.arange(s, e) for s, e in cl.segs[c]])
+        assert len(cand) == len(set(cand)), "a candidate appears twice"
+        truth = set(np.nonzero(near[i])[0])
+        assert truth <= set(cand), f"missed neighbours of {i}"
+    out = grid.outside(pos)
+    ref = np.zeros(n, bool)
+    for ax in range(dim):
+        if ax != pax:
+            ref |= (pos[:, ax] < 0) | (pos[:, ax] >= 0.7)
+    np.testing.assert_array_equal(out, ref)
+
+
+def test_cell_grid_rejects_short_period_and_wraps():
+    with pytest.raises(ValueError):
+        CellGrid([0, 0], [1, 1], 0.2, periodic_axis=0, period=1.0)   # 2 cells of 0.4
+    g = CellGrid([0, 0], [1, 1], 0.1, periodic_axis=0, period=1.0)
+    p = np.array([[-0.25, 0.5], [1.25, 0.5], [0.5, 0.5], [1.0, 0.2]])
+    g.wrap(p)
+    np.testing.assert_allclose(p[:, 0], [0.75, 0.25, 0.5, 0.0])
+
+
+# ----------------------------------------------------------------------------- EOS
+
+def test_tait_pressure_and_inverse():
+    rho0, c0 = 1000.0, 24.0
+    pressure, density, pressure_all = make_tait(rho0, c0)
+    B = c0**2 * rho0 / 7
+    assert tait_B(rho0, c0) == pytest.approx(B)
+    rho = np.linspace(990, 1030, 41)
+    out = np.empty_like(rho)
+    pressure_all(rho, out)
+    np.testing.assert_allclose(out, B * ((rho / rho0) ** 7 - 1), rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose([density(p) for p in out], rho, rtol=1e-13)
+    p5, d5, _ = make_tait(rho0, c0, gamma=5.0)
+    assert p5(1010.0) == pytest.approx(c0**2 * rho0 / 5 * (1.01**5 - 1), rel=1e-12)
+    depth = np.array([0.0, 0.3, 1.0])
+    rh = hydrostatic_density(depth, rho0, c0, 9.81)
+    np.testing.assert_allclose([pressure(x) for x in rh], rho0 * 9.81 * depth, rtol=1e-10,
+                               atol=1e-9)
+
+
+# ----------------------------------------------------------------------------- rates
+
+CONFIGS = [
+    dict(alpha=0.1, sps=False, diffusion=None, xsph=None),
+    dict(alpha=None, sps=False, diffusion=None, xsph=None),
+    dict(alpha=0.01, sps=False, diffusion="fourtakas", xsph=None),
+    dict(alpha=0.05, sps=False, diffusion="molteni", xsph=0.5),
+    dict(alpha=None, sps=True, diffusion="fourtakas", xsph=None),
+]
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+@pytest.mark.parametrize("cfg", CONFIGS, ids=lambda c: "-".join(f"{k}={v}" for k, v in c.items()))
+def test_rates_match_bruteforce(dim, cfg):
+    dp = 0.01
+    n = 200 if dim == 2 else 216
+    pos, vel, rho, mass, kind, L = random_cloud(dim, n, dp, seed=dim)
+    h = 1.2 * math.sqrt(dim) * dp if dim == 2 else 1.3 * dp
+    kk = "cubic" if cfg["alpha"] == 0.05 else "wendland"
+    rho0, c0, gamma = 1000.0, 15.0, 7.0
+    _, _, pall = make_tait(rho0, c0, gamma)
+    grid, cl, (sp, sv, sr, sm, sk) = sorted_system(pos, h, np.full(dim, -0.02),
+                                                   np.full(dim, L + 0.02), None, None,
+                                                   vel, rho, mass, kind)
+    press = np.empty(len(sp))
+    pall(sr, press)
+    g = np.zeros(dim)
+    g[-1] = -9.81
+    rates = make_rates(dim, kk, h, rho0=rho0, c0=c0, gravity=9.81, nu=1e-3, dp=dp, delta=0.1,
+                       **cfg)
+    N = len(sp)
+    acc = np.full((N, dim), np.nan)
+    drho = np.full(N, np.nan)
+    mu = np.full(N, np.nan)
+    xs = np.full((N, dim), np.nan) if cfg["xsph"] else np.empty((0, dim))
+    rates(sp, sv, sr, press, sm, sk, cl.cell_of, cl.segs, acc, drho, mu, xs)
+    ra, rd, rm, rx = ref_rates(sp, sv, sr, press, sm, sk, dim=dim, kk=kk, h=h, rho0=rho0, c0=c0,
+                               g=g, nu=1e-3, dp=dp, gamma=gamma, delta=0.1, **cfg)
+    sa = np.abs(ra - g).max()
+    np.testing.assert_allclose(acc, ra, rtol=1e-9, atol=1e-10 * sa)
+    np.testing.assert_allclose(drho, rd, rtol=1e-9, atol=1e-10 * np.abs(rd).max())
+    np.testing.assert_allclose(mu, rm, rtol=1e-12, atol=1e-14)
+    assert np.all(acc[sk == 1] == 0.0)
+    if cfg["xsph"]:
+        np.testing.assert_allclose(xs, rx, rtol=1e-9, atol=1e-10 * np.abs(rx).max())
+
+
+@pytest.mark.parametrize("dim,pax", [(2, 0), (3, 1)])
+def test_rates_periodic_minimum_image(dim, pax):
+    dp = 0.01
+    n = 200 if dim == 2 else 216
+    pos, vel, rho, mass, kind, L = random_cloud(dim, n, dp, seed=5)
+    side = round(n ** (1 / dim))
+    period = side * dp
+    pos[:, pax] = np.mod(pos[:, pax], period)
+    h = 1.3 * dp
+    rho0, c0 = 1000.0, 15.0
+    _, _, pall = make_tait(rho0, c0)
+    lo = np.full(dim, -0.02)
+    lo[pax] = 0.0
+    grid, cl, (sp, sv, sr, sm, sk) = sorted_system(pos, h, lo, np.full(dim, L + 0.02), pax,
+                                                   period, vel, rho, mass, kind)
+    press = np.empty(len(sp))
+    pall(sr, press)
+    cfg = dict(alpha=0.1, sps=True, diffusion="fourtakas", xsph=0.3)
+    rates = make_rates(dim, "wendland", h, rho0=rho0, c0=c0, gravity=9.81, nu=1e-3, dp=dp,
+                       periodic_axis=pax, period=period, **cfg)
+    N = len(sp)
+    acc, drho, mu, xs = np.zeros((N, dim)), np.zeros(N), np.zeros(N), np.zeros((N, dim))
+    rates(sp, sv, sr, press, sm, sk, cl.cell_of, cl.segs, acc, drho, mu, xs)
+    g = np.zeros(dim)
+    g[-1] = -9.81
+    ra, rd, rm, rx = ref_rates(sp, sv, sr, press, sm, sk, dim=dim, kk="wendland", h=h, rho0=rho0,
+                               c0=c0, g=g, nu=1e-3, dp=dp, gamma=7.0, delta=0.1, pax=pax,
+                               period=period, **cfg)
+    np.testing.assert_allclose(acc, ra, rtol=1e-9, atol=1e-10 * np.abs(ra - g).max())
+    np.testing.assert_allclose(drho, rd, rtol=1e-9, atol=1e-10 * np.abs(rd).max())
+    np.testing.assert_allclose(mu, rm, rtol=1e-12, atol=1e-14)
+    np.testing.assert_allclose(xs, rx, rtol=1e-9, atol=1e-10 * np.abs(rx).max())
+
+
+def test_rates_momentum_conserved_between_fluid_particles():
+    """Pressure + viscosity forces are pairwise antisymmetric: sum m a = M g (no boundary)."""
+    dim, dp = 2, 0.01
+    pos, vel, rho, mass, kind, L = random_cloud(dim, 200, dp, seed=3)
+    kind[:] = 0
+    h = 1.3 * dp
+    grid, cl, (sp, sv, sr, sm, sk) = sorted_system(pos, h, [-0.02, -0.02], [L + .02, L + .02],
+                                                   None, None, vel, rho, mass, kind)
+    _, _, pall = make_tait(1000.0, 15.0)
+    press = np.empty(len(sp))
+    pall(sr, press)
+    rates = make_rates(2, "wendland", h, c0=15.0, alpha=0.1, diffusion="molteni")
+    N = len(sp)
+    acc, drho, mu = np.zeros((N, 2)), np.zeros(N), np.zeros(N)
+    rates(sp, sv, sr, press, sm, sk, cl.cell_of, cl.segs, acc, drho, mu, np.empty((0, 2)))
+    tot = (sm[:, None] * acc).sum(0)
+    np.testing.assert_allclose(tot, [0.0, -9.81 * sm.sum()], atol=1e-9 * np.abs(sm[:, None] * acc).sum())
+
+
+def test_make_rates_rejects_bad_options():
+    with pytest.raises(ValueError):
+        make_rates(2, "wendland", 0.01, c0=10.0, diffusion="bogus")
+    with pytest.raises(ValueError):
+        make_rates(2, "wendland", 0.01, c0=10.0, sps=True)          # no dp
+    with pytest.raises(ValueError):
+        make_rates(2, "wendland", 0.01, c0=10.0, periodic_axis=0)   # no period
+
+
+# ----------------------------------------------------------------------------- dt, Shepard
+
+def test_timestep_matches_numpy():
+    rng = np.random.default_rng(1)
+    n = 1000
+    acc = rng.normal(0, 20, (n, 2))
+    mu = np.abs(rng.normal(0, 1, n))
+    kind = (rng.uniform(size=n) < 0.2).astype(np.int8)
+    acc[kind == 1] = 1e6      # boundary accelerations must not count
+    h, c0, cfl = 0.014, 20.0, 0.2
+    dt, dtf, dtcv = make_timestep(h, c0, cfl)(acc, mu, kind)
+    a = np.sqrt((acc[kind == 0] ** 2).sum(1)).max()
+    assert dtf == pytest.approx(math.sqrt(h / a), rel=1e-14)
+    assert dtcv == pytest.approx(h / (c0 + mu.max()), rel=1e-14)
+    assert dt == pytest.approx(cfl * min(dtf, dtcv), rel=1e-14)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_shepard_matches_numpy(dim):
+    dp = 0.01
+    pos, vel, rho, mass, kind, L = random_cloud(dim, 200 if dim == 2 else 216, dp, seed=9)
+    h = 1.3 * dp
+    grid, cl, (sp, sr, sm, sk) = sorted_system(pos, h, np.full(dim, -.02), np.full(dim, L + .02),
+                                               None, None, rho, mass, kind)
+    out = np.empty_like(sr)
+    make_shepard(dim, "wendland", h)(sp, sr, sm, sk, cl.cell_of, cl.segs, out)
+    _, r2 = pair_geometry(sp)
+    w, _ = ref_kernel("wendland", dim, h, np.sqrt(r2))
+    fl = sk == 0
+    w = w * fl[None, :]
+    ref = (w * sm[None, :]).sum(1) / (w * (sm / sr)[None, :]).sum(1)
+    np.testing.assert_allclose(out[fl], ref[fl], rtol=1e-12)
+    np.testing.assert_array_equal(out[~fl], sr[~fl])
+
+
+# ----------------------------------------------------------------------------- interpolation
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_point_interpolation_matches_numpy(dim):
+    dp = 0.01
+    pos, vel, rho, mass, kind, L = random_cloud(dim, 200 if dim == 2 else 216, dp, seed=11)
+    h = 1.3 * dp
+    lo, hi = np.full(dim, -.02), np.full(dim, L + .02)
+    grid, cl, (sp, sv, sr, sm, sk) = sorted_system(pos, h, lo, hi, None, None, vel, rho, mass,
+                                                   kind)
+    press = np.random.default_rng(0).uniform(0, 1000, len(sp))
+    rng = np.random.default_rng(2)
+    pts = rng.uniform(-0.03, L + 0.03, (60, dim))
+    pts[0] = np.full(dim, 10.0)            # far outside: dry
+    sample, ksum_fn, _ = make_interpolator(dim, "wendland", h)
+    P = len(pts)
+    p_out, v_out, ks = np.empty(P), np.empty((P, dim)), np.empty(P)
+    sample(pts, sp, sv, sr, press, sm, sk, cl.segs, grid.lo, grid.inv_cell, grid.ncell, 0.5,
+           p_out, v_out, ks)
+    d = pts[:, None, :] - sp[None, :, :]
+    w, _ = ref_kernel("wendland", dim, h, np.sqrt((d**2).sum(-1)))
+    wv = w * ((sk == 0) * sm / sr)[None, :]
+    S = wv.sum(1)
+    np.testing.assert_allclose(ks, S, rtol=1e-12, atol=1e-15)
+    wet = S >= 0.5
+    assert wet.sum() > 10 and (~wet).sum() > 3
+    np.testing.assert_allclose(p_out[wet], (wv @ press)[wet] / S[wet], rtol=1e-11)
+    np.testing.assert_allclose(v_out[wet], (wv @ sv)[wet] / S[wet][:, None], rtol=1e-10,
+                               atol=1e-13)
+    assert np.all(p_out[~wet] == 0) and np.all(v_out[~wet] == 0)
+    ks2 = np.empty(P)
+    ksum_fn(pts, sp, sr, sm, sk, cl.segs, grid.lo, grid.inv_cell, grid.ncell, ks2)
+    np.testing.assert_allclose(ks2, S, rtol=1e-12, atol=1e-15)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_elevation_of_a_still_lattice(dim):
+    """Particles fill [0, W]^(dim-1) x [0, H] on a lattice at dp: the 0.5 crossing is at ~H."""
+    dp = 0.02
+    H = 0.30 if dim == 2 else 0.2
+    W = 0.6 if dim == 2 else 0.3
+    nx, nz = round(W / dp), round(H / dp)
+    axes = [(np.arange(nx) + 0.5) * dp] * (dim - 1) + [(np.arange(nz) + 0.5) * dp]
+    pos = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, dim)
+    n = len(pos)
+    rho = np.full(n, 1000.0)
+    mass = np.full(n, 1000.0 * dp**dim)
+    kind = np.zeros(n, np.int8)
+    h = math.sqrt(dim) * dp
+    grid, cl, (sp, sr, sm, sk) = sorted_system(pos, h, np.full(dim, -0.1), np.full(dim, W + .1),
+                                               None, None, rho, mass, kind)
+    _, _, elevation = make_interpolator(dim, "wendland", h)
+    gauges = np.array([[W / 2] * (dim - 1), [W / 3] * (dim - 1), [W + 0.5] * (dim - 1)])
+    z0 = np.zeros(3)
+    z1 = np.array([0.5, 0.5, 0.5])
+    out = np.empty(3)
+    elevation(gauges, z0, z1, dp / 2, sp, sr, sm, sk, cl.segs, grid.lo, grid.inv_cell,
+              grid.ncell, 0.5, out)
+    assert out[0] == pytest.approx(H, abs=0.1 * dp)
+    assert out[1] == pytest.approx(H, abs=0.1 * dp)
+    assert out[2] == 0.0       # dry gauge: the bed

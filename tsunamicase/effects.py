@@ -1,0 +1,59 @@
+"""The closed vocabulary of effects and what each depends on.
+
+An effect is something a case can ask for (a measurement, a physical term, a
+structural response, a reference run). Plugins declare which effects they provide
+(their ``manifest.toml``); the planner closes a case's requests over the
+dependencies below and picks one provider per effect.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Effect:
+    name: str
+    description: str
+    depends: tuple[str, ...] = ()
+
+
+_LIST = [
+    Effect("flow.free_surface", "free-surface flow of the water in the tank"),
+    Effect("flow.wave_paddle", "a moving piston paddle generating waves", ("flow.free_surface",)),
+    Effect("flow.viscosity.artificial", "Monaghan artificial viscosity", ("flow.free_surface",)),
+    Effect("flow.viscosity.laminar_sps", "laminar viscosity with SPS turbulence", ("flow.free_surface",)),
+    Effect("flow.density_diffusion", "delta-SPH density diffusion", ("flow.free_surface",)),
+    Effect("probe.pressure", "pressure at named points and on face panels", ("flow.free_surface",)),
+    Effect("probe.elevation", "free-surface elevation at gauges", ("flow.free_surface",)),
+    Effect("probe.velocity", "velocity at probes", ("flow.free_surface",)),
+    Effect("probe.front", "surge-front position", ("flow.free_surface",)),
+    Effect("load.surface_pressure", "pressure panels on a structure's faces (the input of FE)", ("probe.pressure",)),
+    Effect("load.surface_force", "force on structure faces, sum of panel p*A", ("load.surface_pressure",)),
+    Effect("structure.response", "transient structural response to the surface pressures"),
+    Effect("structure.modes", "natural frequencies and mode shapes of a structure"),
+    Effect("reference.openfoam", "the same scene run in OpenFOAM interFoam as a cross-check"),
+    Effect("reference.design_codes", "design-code loads from the simulated bore",
+           ("probe.elevation", "probe.velocity", "load.surface_force")),
+    Effect("output.snapshots", "VTK snapshots of the particles/fields", ("flow.free_surface",)),
+]
+
+EFFECTS: dict[str, Effect] = {e.name: e for e in _LIST}
+
+FLUID_OPTION_EFFECTS = ("flow.viscosity.artificial", "flow.viscosity.laminar_sps", "flow.density_diffusion")
+
+
+def closure(names) -> list[str]:
+    """All effects needed by ``names``, dependencies first."""
+    out: list[str] = []
+
+    def visit(n):
+        if n in out:
+            return
+        for d in EFFECTS[n].depends:
+            visit(d)
+        out.append(n)
+
+    for n in names:
+        visit(n)
+    return out

@@ -1,0 +1,145 @@
+"""Results conventions: variable names and units, netCDF I/O, the run-directory layout.
+
+Every plugin writes the same names for the same things (see ``VARIABLES``) so that
+``compare`` needs no special cases. Attributes are netCDF-safe: no bool, dict or
+None (flags become integers, dicts become JSON text, None is dropped).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+# name -> (dims, units, long_name)
+VARIABLES: dict[str, tuple[tuple[str, ...], str, str]] = {
+    "pressure": (("time", "probe"), "Pa", "gauge pressure at probes"),
+    "probe_position": (("probe", "axis"), "m", "probe position"),
+    "probe_normal": (("probe", "axis"), "1", "unit normal of the face at the probe, into the fluid"),
+    "probe_tributary": (("probe",), "m2", "tributary area of a panel probe (m per metre of width in 2-D)"),
+    "probe_surface": (("probe",), "1", "face the probe belongs to ('structure.face', empty for points)"),
+    "elevation": (("time", "gauge"), "m", "free-surface elevation above still water"),
+    "gauge_position": (("gauge", "haxis"), "m", "horizontal position of the gauge line"),
+    "velocity": (("time", "vprobe", "axis"), "m s-1", "fluid velocity at probes"),
+    "vprobe_position": (("vprobe", "axis"), "m", "velocity probe position"),
+    "force": (("time", "surface"), "N", "force on the face along its inward normal, sum of p*A"),
+    "displacement": (("time", "node", "axis"), "m", "nodal displacement"),
+    "stress_max_principal": (("time", "element"), "Pa", "maximum principal stress"),
+    "frequency": (("mode",), "Hz", "natural frequency"),
+    "front_position": (("time",), "m", "surge-front position along the requested axis"),
+    "mass": (("time",), "kg", "fluid mass"),
+    "kinetic_energy": (("time",), "J", "fluid kinetic energy"),
+    "potential_energy": (("time",), "J", "fluid potential energy relative to z = 0"),
+    "density_deviation_max": (("time",), "1", "max abs(rho/rho0 - 1) over fluid particles"),
+    "n_outside": (("time",), "1", "fluid particles outside the domain"),
+    "dt": (("time",), "s", "time step in use at each output"),
+}
+
+PER_METRE_2D = {"force": "N m-1", "mass": "kg m-1", "kinetic_energy": "J m-1", "potential_energy": "J m-1",
+                "probe_tributary": "m"}
+
+
+def units_for(name: str, dim: int) -> str:
+    if dim == 2 and name in PER_METRE_2D:
+        return PER_METRE_2D[name]
+    return VARIABLES[name][1]
+
+
+def variable(name: str, data, dim: int, dims: tuple[str, ...] | None = None, **attrs) -> xr.Variable:
+    """An xarray Variable with the contract's dims, units and long_name."""
+    cdims, _, long_name = VARIABLES[name]
+    a = {"units": units_for(name, dim), "long_name": long_name}
+    a.update(attrs)
+    return xr.Variable(dims or cdims, np.asarray(data), attrs=a)
+
+
+def clean_attrs(attrs: dict) -> dict:
+    out = {}
+    for k, v in attrs.items():
+        if v is None:
+            continue
+        if isinstance(v, bool):
+            v = int(v)
+        elif isinstance(v, (dict, list, tuple)) and not (isinstance(v, (list, tuple)) and v and all(
+                isinstance(x, (int, float)) and not isinstance(x, bool) for x in v)):
+            v = json.dumps(v)
+        elif isinstance(v, Path):
+            v = str(v)
+        elif isinstance(v, np.generic):
+            v = v.item()
+        out[k] = v
+    return out
+
+
+def write_dataset(ds: xr.Dataset, path: Path) -> None:
+    """Write atomically (temp file + rename) so a kill never leaves half a file."""
+    ds = ds.copy()
+    ds.attrs = clean_attrs(ds.attrs)
+    for v in ds.variables.values():
+        v.attrs = clean_attrs(v.attrs)
+        if v.dtype == object:
+            v.encoding.pop("dtype", None)
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp")
+    os.close(fd)
+    try:
+        ds.to_netcdf(tmp, engine="netcdf4")
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def read_dataset(path: Path) -> xr.Dataset:
+    with xr.open_dataset(path, engine="netcdf4") as ds:
+        return ds.load()
+
+
+@dataclass
+class RunDir:
+    root: Path
+
+    @property
+    def case_yaml(self) -> Path:
+        return self.root / "case.yaml"
+
+    @property
+    def plan_json(self) -> Path:
+        return self.root / "plan.json"
+
+    @property
+    def log(self) -> Path:
+        return self.root / "log.txt"
+
+    @property
+    def checkpoint(self) -> Path:
+        return self.root / "checkpoint"
+
+    @property
+    def snapshots(self) -> Path:
+        return self.root / "snapshots"
+
+    @property
+    def figures(self) -> Path:
+        return self.root / "figures"
+
+    def result(self, plugin: str) -> Path:
+        return self.root / f"{plugin}.nc"
+
+    def results(self) -> dict[str, Path]:
+        return {p.stem: p for p in sorted(self.root.glob("*.nc"))}
+
+    def write_text(self, path: Path, text: str) -> None:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(path.suffix + ".tmp")
+        tmp.write_text(text)
+        os.replace(tmp, path)
+
+    def write_json(self, path: Path, data) -> None:
+        self.write_text(path, json.dumps(data, indent=2) + "\n")

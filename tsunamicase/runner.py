@@ -1,0 +1,185 @@
+"""Executes a plan: one plugin step after another, upstream results handed downstream.
+
+The run directory gets ``case.yaml`` (as resolved), ``plan.json``, one
+``<plugin>.nc`` per step and ``log.txt``. Ctrl-C / SIGTERM ask the running plugin
+to stop at its next output; it returns what it has with ``status=interrupted``,
+which is written like any result. Exit codes: 0 completed, 1 a run failed
+(diverged, interrupted, solver error), 2 bad input (raised before anything is
+written).
+"""
+
+from __future__ import annotations
+
+import logging
+import signal
+import sys
+import time
+import traceback
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import xarray as xr
+from rich.console import Console
+from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+
+from . import __version__
+from .caseio import CaseError, LoadedCase
+from .plan import Plan, make_plan
+from .plugin_api import STATUS_COMPLETED, STATUS_INTERRUPTED, STATUSES, PluginError, RunContext
+from .registry import discover
+from .results import RunDir, read_dataset, write_dataset
+from .scene import Scene, resolve
+
+
+@dataclass
+class RunOutcome:
+    run_dir: RunDir
+    plan: Plan
+    statuses: dict[str, str] = field(default_factory=dict)
+    messages: dict[str, str] = field(default_factory=dict)
+
+    @property
+    def exit_code(self) -> int:
+        return 0 if self.statuses and all(s == STATUS_COMPLETED for s in self.statuses.values()) else 1
+
+
+def _logger(path: Path, quiet: bool) -> logging.Logger:
+    log = logging.getLogger(f"tsunamicase.run.{path}")
+    log.handlers.clear()
+    log.setLevel(logging.INFO)
+    log.propagate = False
+    fh = logging.FileHandler(path, mode="a")
+    fh.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(message)s"))
+    log.addHandler(fh)
+    if not quiet:
+        sh = logging.StreamHandler(sys.stderr)
+        sh.setFormatter(logging.Formatter("%(levelname)s %(message)s"))
+        log.addHandler(sh)
+    return log
+
+
+@contextmanager
+def _signals(ctx_holder: list):
+    def handler(signum, frame):
+        for ctx in ctx_holder:
+            ctx.request_stop()
+
+    try:
+        old = {s: signal.signal(s, handler) for s in (signal.SIGINT, signal.SIGTERM)}
+    except ValueError:  # not the main thread
+        old = {}
+    try:
+        yield
+    finally:
+        for s, h in old.items():
+            signal.signal(s, h)
+
+
+def prepare(loaded: LoadedCase, only: str | None = None) -> tuple[Scene, Plan]:
+    """Resolve and plan; raises CaseError / PlanError before anything is written."""
+    scene = resolve(loaded)
+    plan = make_plan(loaded.spec, discover(), only=only)
+    return scene, plan
+
+
+def run_case(loaded: LoadedCase, out: Path | None = None, *, only: str | None = None, threads: int | None = None,
+             resume: bool = False, quiet: bool = False, progress: bool = True) -> RunOutcome:
+    scene, plan = prepare(loaded, only)
+    rd = RunDir(Path(out) if out is not None else Path("runs") / loaded.spec.name)
+    if resume:
+        if not rd.case_yaml.is_file():
+            raise CaseError([("--resume", f"no earlier run in {rd.root} to resume")])
+        if rd.case_yaml.read_text() != loaded.text:
+            raise CaseError([("--resume", f"the case differs from the one run in {rd.root}; resume needs the "
+                              "same case (and --set values)")])
+    rd.root.mkdir(parents=True, exist_ok=True)
+    rd.write_text(rd.case_yaml, loaded.text)
+    rd.write_json(rd.plan_json, plan.to_dict())
+    log = _logger(rd.log, quiet)
+    log.info("tsunamicase %s: case %s (sha256 %s), %s", __version__, loaded.spec.name, loaded.sha256[:12],
+             "resuming" if resume else "starting")
+    for key, msg in scene.warnings:
+        log.warning("%s: %s", key, msg)
+    for n in plan.notes:
+        log.info("plan note: %s", n)
+    outcome = RunOutcome(rd, plan)
+    datasets: dict[str, xr.Dataset] = {}
+    console = Console(stderr=True)
+    holder: list[RunContext] = []
+    bar = Progress(TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("{task.percentage:>5.1f}%"),
+                   TextColumn("{task.fields[text]}"), TimeElapsedColumn(), TimeRemainingColumn(),
+                   console=console, disable=quiet or not progress, transient=False)
+    registry = discover()
+    with bar, _signals(holder):
+        for step in plan.steps:
+            if any(c.stop_requested() for c in holder):
+                log.info("skipping %s: the run was interrupted", step.plugin)
+                break
+            task = bar.add_task(step.plugin, total=1.0, text="")
+
+            def prog(done, total, text="", _t=task):
+                bar.update(_t, completed=min(done / total, 1.0) if total else 0.0, text=text)
+
+            def flush(ds, _p=step.plugin):
+                write_dataset(_finish_attrs(ds, _p, registry, loaded, scene, None), rd.result(_p))
+
+            opts = getattr(loaded.spec.solver, step.plugin, None)
+            ctx = RunContext(out_dir=rd.root, options=opts.model_dump() if opts is not None else {},
+                             threads=threads, resume=resume, log=log, progress=prog, flush=flush,
+                             plugin_name=step.plugin)
+            holder.append(ctx)
+            inputs = {p: datasets[p] for p in step.inputs if p in datasets}
+            for p in step.inputs:
+                if p not in inputs and rd.result(p).is_file():
+                    inputs[p] = read_dataset(rd.result(p))
+            log.info("step %s: %s", step.plugin, ", ".join(step.effects))
+            t0 = time.perf_counter()
+            try:
+                plugin = registry[step.plugin].load()
+                ds = plugin.run(scene, frozenset(step.effects), inputs, ctx)
+            except PluginError as exc:
+                log.error("%s failed: %s", step.plugin, exc)
+                outcome.statuses[step.plugin] = "failed"
+                outcome.messages[step.plugin] = str(exc)
+                break
+            except Exception as exc:  # a bug or solver crash: keep the traceback in the log
+                log.error("%s crashed: %s\n%s", step.plugin, exc, traceback.format_exc())
+                outcome.statuses[step.plugin] = "failed"
+                outcome.messages[step.plugin] = f"{type(exc).__name__}: {exc} (traceback in {rd.log})"
+                break
+            wall = time.perf_counter() - t0
+            ds = _finish_attrs(ds, step.plugin, registry, loaded, scene, wall)
+            write_dataset(ds, rd.result(step.plugin))
+            datasets[step.plugin] = ds
+            status = ds.attrs["status"]
+            outcome.statuses[step.plugin] = status
+            msg = ds.attrs.get("message", "")
+            outcome.messages[step.plugin] = msg
+            bar.update(task, completed=1.0 if status == STATUS_COMPLETED else None)
+            log.info("%s %s in %.1f s -> %s%s", step.plugin, status, wall, rd.result(step.plugin),
+                     f": {msg}" if msg else "")
+            if status != STATUS_COMPLETED:
+                break
+    if any(c.stop_requested() for c in holder) and not any(s == STATUS_INTERRUPTED for s in outcome.statuses.values()):
+        outcome.statuses.setdefault("run", STATUS_INTERRUPTED)
+    return outcome
+
+
+def _finish_attrs(ds: xr.Dataset, plugin: str, registry, loaded: LoadedCase, scene: Scene, wall) -> xr.Dataset:
+    ds = ds.copy()
+    info = registry.get(plugin)
+    a = ds.attrs
+    a.setdefault("plugin", plugin)
+    a.setdefault("plugin_version", info.version if info else "0")
+    a["case_name"] = loaded.spec.name
+    a["case_sha256"] = loaded.sha256
+    a.setdefault("dp", scene.dp)
+    a.setdefault("dimension", scene.dim)
+    a.setdefault("status", STATUS_COMPLETED)
+    if a["status"] not in STATUSES:
+        raise PluginError(f"plugin {plugin} returned unknown status {a['status']!r}")
+    if wall is not None:
+        a.setdefault("wall_time_s", float(wall))
+    a["case_yaml"] = loaded.text
+    return ds

@@ -1,0 +1,367 @@
+"""The resolved, solver-agnostic scene: geometry as SI arrays and every probe expanded.
+
+``resolve(case)`` turns a validated :class:`~tsunamicase.caseio.LoadedCase` into a
+:class:`Scene`, checking what needs the whole case (water in the tank, probes in the
+domain, panels naming existing faces) and collecting warnings for physically
+doubtful input. Every plugin measures at the probes listed here, with the same
+names, positions, normals and tributary weights (m² in 3-D, m per metre of width in
+2-D), so a face force is ``F = sum(p_i * w_i)`` whichever solver made ``p``.
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .caseio import CaseError, LoadedCase
+from .structures import GeometryError, SceneStructure, build_structure, tank_structure
+
+
+@dataclass
+class PressureProbes:
+    names: list[str] = field(default_factory=list)
+    position: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    normal: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    weight: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    surface: list[str] = field(default_factory=list)  # "struct.face" or "" for point probes
+
+
+@dataclass
+class Gauges:
+    names: list[str] = field(default_factory=list)
+    position: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))  # (x,) in 2-D, (x, y) in 3-D
+    bed: np.ndarray = field(default_factory=lambda: np.zeros(0))  # bed elevation under the gauge [m]
+    still_level: float = 0.0  # elevation of still water [m]; elevation is reported relative to it
+
+
+@dataclass
+class Scene:
+    name: str
+    dim: int
+    dp: float
+    t_end: float
+    output_interval: float
+    checkpoint_wall_interval: float
+    rho0: float
+    g: float
+    nu: float
+    tank_lo: np.ndarray | None
+    tank_hi: np.ndarray | None
+    periodic_axis: int | None
+    bed: np.ndarray | None  # (n, 2) polyline (x, z) or None (flat at the tank floor)
+    water_blocks: list[tuple[np.ndarray, np.ndarray]]
+    still_water: list[tuple[float, float, float]]  # (level, x_min, x_max)
+    wave: object | None
+    structures: list[SceneStructure]
+    tank: SceneStructure | None
+    probes: PressureProbes
+    gauges: Gauges
+    vprobe_names: list[str]
+    vprobe_position: np.ndarray
+    surfaces: dict[str, list[int]]  # "struct.face" -> indices into probes
+    front_axis: int | None
+    snapshot_interval: float | None
+    case: LoadedCase
+    warnings: list[tuple[str, str]] = field(default_factory=list)
+
+    @property
+    def spec(self):
+        return self.case.spec
+
+    @property
+    def axes(self) -> list[str]:
+        return ["x", "z"] if self.dim == 2 else ["x", "y", "z"]
+
+    @property
+    def fluid(self):
+        return self.spec.fluid
+
+    @property
+    def has_water(self) -> bool:
+        return bool(self.water_blocks or self.still_water)
+
+    def bed_z(self, x: np.ndarray) -> np.ndarray:
+        x = np.asarray(x, float)
+        floor = self.tank_lo[-1] if self.tank_lo is not None else 0.0
+        if self.bed is None:
+            return np.full(x.shape, floor)
+        return np.maximum(np.interp(x, self.bed[:, 0], self.bed[:, 1]), floor)
+
+    def structure(self, name: str) -> SceneStructure:
+        if name == "tank" and self.tank is not None:
+            return self.tank
+        return next(s for s in self.structures if s.name == name)
+
+    def inside_solid(self, pts: np.ndarray) -> np.ndarray:
+        """True where a point lies inside a structure or below the bed."""
+        m = np.zeros(len(pts), bool)
+        for s in self.structures:
+            if s.kind is not None:
+                m |= s.contains(pts)
+        if self.bed is not None:
+            m |= pts[:, -1] < self.bed_z(pts[:, 0])
+        return m
+
+    def max_water_depth(self) -> float:
+        """Largest initial water column height [m] (for the speed of sound)."""
+        floor = self.tank_lo[-1] if self.tank_lo is not None else 0.0
+        h = 0.0
+        for lo, hi in self.water_blocks:
+            h = max(h, hi[-1] - min(lo[-1], floor if self.bed is None else float(self.bed[:, 1].min())))
+        for level, *_ in self.still_water:
+            bed_min = floor if self.bed is None else max(floor, float(self.bed[:, 1].min()))
+            h = max(h, level - bed_min)
+        if self.wave is not None and hasattr(self.wave.spec, "depth"):
+            h = max(h, self.wave.spec.depth)
+        return h
+
+
+MAX_CELLS_PER_AXIS = 1e6
+
+
+def _vec(v, dim, key, what="a position"):
+    if len(v) != dim:
+        extra = " (2-D geometry in a 3-D case)" if dim == 3 and len(v) == 2 else ""
+        axes = "(x, z)" if dim == 2 else "(x, y, z)"
+        raise GeometryError(key, f"expected {dim} components {axes} for {what}, got {len(v)}{extra}")
+    return np.asarray(v, float)
+
+
+def resolve(case: LoadedCase) -> Scene:
+    """Resolve a validated case into a scene; raise CaseError listing every problem."""
+    problems: list[tuple[str, str]] = []
+    warns: list[tuple[str, str]] = []
+    try:
+        scene = _resolve(case, problems, warns)
+    except GeometryError as exc:
+        problems.append((exc.key, str(exc)))
+        scene = None
+    if problems:
+        raise CaseError(problems)
+    scene.warnings = warns
+    case.warnings = warns
+    return scene
+
+
+def _inside(p, lo, hi, tol):
+    return bool(np.all(p >= lo - tol) and np.all(p <= hi + tol))
+
+
+def _resolve(case, problems, warns) -> Scene:
+    s = case.spec
+    dim = s.dimension
+    dp = s.resolution.dp
+    tol = 1e-9 * max(1.0, dp)
+    tank = None
+    lo = hi = None
+    if s.domain is not None:
+        lo = _vec(s.domain.tank.min, dim, "domain.tank.min", "the tank corner")
+        hi = _vec(s.domain.tank.max, dim, "domain.tank.max", "the tank corner")
+        n_axis = (hi - lo) / dp
+        if np.any(n_axis > MAX_CELLS_PER_AXIS):
+            raise GeometryError("domain.tank", f"the tank spans {n_axis.max():.3g} particle spacings along an axis; "
+                                f"at most {MAX_CELLS_PER_AXIS:.0e} are supported (check the units: metres)")
+        tank = tank_structure(lo, hi)
+    periodic = None
+    if s.domain is not None and s.domain.periodic is not None:
+        periodic = {"x": 0, "y": 1}[s.domain.periodic]
+        if periodic == 1 and dim == 2:
+            problems.append(("domain.periodic", "axis y needs dimension 3"))
+    if s.time.output_interval > s.time.end:
+        problems.append(("time.output_interval", f"must not exceed time.end ({s.time.end} s)"))
+
+    bed = np.asarray(s.bathymetry.profile, float) if s.bathymetry is not None else None
+    if bed is not None and lo is not None:
+        if bed[:, 0].min() > lo[0] + tol or bed[:, 0].max() < hi[0] - tol:
+            warns.append(("bathymetry.profile", "the profile does not span the tank; it is held flat beyond its ends"))
+
+    def bed_z(x):
+        x = np.asarray(x, float)
+        floor = lo[-1] if lo is not None else 0.0
+        if bed is None:
+            return np.full(x.shape, floor)
+        return np.maximum(np.interp(x, bed[:, 0], bed[:, 1]), floor)
+
+    blocks, still = [], []
+    for i, w in enumerate(s.water):
+        if w.block is not None:
+            blo = _vec(w.block.min, dim, f"water.{i}.block.min", "the block corner")
+            bhi = _vec(w.block.max, dim, f"water.{i}.block.max", "the block corner")
+            if not (_inside(blo, lo, hi, tol) and _inside(bhi, lo, hi, tol)):
+                problems.append((f"water.{i}.block", f"water block {blo.tolist()}..{bhi.tolist()} lies outside "
+                                 f"the tank {lo.tolist()}..{hi.tolist()}"))
+            blocks.append((blo, bhi))
+        else:
+            st = w.still
+            x0 = st.x_min if st.x_min is not None else lo[0]
+            x1 = st.x_max if st.x_max is not None else hi[0]
+            if st.level > hi[-1] + tol or st.level < lo[-1] - tol:
+                problems.append((f"water.{i}.still.level", f"level {st.level} m lies outside the tank height "
+                                 f"{lo[-1]}..{hi[-1]} m"))
+            if x0 < lo[0] - tol or x1 > hi[0] + tol or x1 <= x0:
+                problems.append((f"water.{i}.still", f"x range {x0}..{x1} m must lie inside the tank "
+                                 f"{lo[0]}..{hi[0]} m"))
+            xs = np.linspace(x0, x1, 200)
+            if np.all(bed_z(xs) >= st.level):
+                problems.append((f"water.{i}.still.level", "the bed lies above this level everywhere: no water"))
+            still.append((float(st.level), float(x0), float(x1)))
+
+    structures = []
+    for i, st in enumerate(s.structures):
+        try:
+            ss = build_structure(st, i, dim, lo, hi, bed_z, case.base_dir)
+        except GeometryError as exc:
+            problems.append((exc.key, str(exc)))
+            continue
+        if ss.kind is not None and lo is None:
+            problems.append((f"structures.{i}", "a structure in the flow needs domain.tank"))
+        elif ss.kind is not None and not (_inside(ss.lo, lo, hi, 1e-6) and _inside(ss.hi, lo, hi, 1e-6)):
+            problems.append((f"structures.{i}.{ss.kind}", f"structure '{st.name}' extends outside the domain "
+                             f"{lo.tolist()}..{hi.tolist()} (its bounds {np.round(ss.lo, 6).tolist()}.."
+                             f"{np.round(ss.hi, 6).tolist()})"))
+        if ss.kind is not None and ss.min_size < 10 * dp:
+            warns.append((f"structures.{i}", f"dp = {dp} m is coarser than a tenth of the smallest dimension of "
+                          f"'{st.name}' ({ss.min_size:.4g} m): fewer than 10 particles across it"))
+        structures.append(ss)
+
+    by_name = {ss.name: ss for ss in structures}
+    if tank is not None:
+        by_name.setdefault("tank", tank)
+
+    probes = PressureProbes(position=np.zeros((0, dim)), normal=np.zeros((0, dim)))
+    pos, nrm, wts = [], [], []
+    surfaces: dict[str, list[int]] = {}
+
+    def add_panel(struct, face, spacing, key):
+        label = f"{struct}.{face}"
+        if label in surfaces:
+            return
+        ss = by_name.get(struct)
+        if ss is None:
+            problems.append((key + ".structure", f"no structure named '{struct}' (have {sorted(by_name)})"))
+            return
+        if face not in ss.faces:
+            problems.append((key + ".face", f"structure '{struct}' has no face '{face}' (faces: {sorted(ss.faces)})"))
+            return
+        smp = ss.faces[face].sample(spacing or dp)
+        idx = []
+        for k in range(len(smp.points)):
+            idx.append(len(probes.names))
+            probes.names.append(f"{label}.{k:03d}")
+            probes.surface.append(label)
+            pos.append(smp.points[k])
+            nrm.append(smp.normals[k])
+            wts.append(smp.weights[k])
+        surfaces[label] = idx
+
+    def snap_normal(p):
+        best, n = 1e-6 * max(1.0, float(np.abs(p).max())), np.zeros(dim)
+        for ss in by_name.values():
+            for f in ss.faces.values():
+                if f.normal is None and f.kind not in ("polyline", "strip"):
+                    continue
+                d = float(f.distance(p[None])[0])
+                if d <= best:
+                    best = d
+                    if f.normal is not None:
+                        n = f.normal
+                    else:
+                        smp = f.sample(dp)
+                        n = smp.normals[np.argmin(np.linalg.norm(smp.points - p, axis=1))]
+        return n
+
+    for i, pr in enumerate(s.requests.pressure):
+        key = f"requests.pressure.{i}"
+        if hasattr(pr, "panel"):
+            add_panel(pr.panel.structure, pr.panel.face, pr.panel.spacing, key + ".panel")
+            continue
+        try:
+            p = _vec(pr.at, dim, key + ".at")
+        except GeometryError as exc:
+            problems.append((exc.key, str(exc)))
+            continue
+        if lo is not None and not _inside(p, lo, hi, 1e-6):
+            problems.append((key + ".at", f"probe '{pr.name}' at {p.tolist()} lies outside the domain "
+                             f"{lo.tolist()}..{hi.tolist()}"))
+        probes.names.append(pr.name)
+        probes.surface.append("")
+        pos.append(p)
+        nrm.append(snap_normal(p))
+        wts.append(0.0)
+    for i, fr in enumerate(s.requests.force):
+        for face in fr.faces:
+            add_panel(fr.structure, face, fr.spacing, f"requests.force.{i}")
+    for i, st in enumerate(s.structures):
+        if st.response is not None and st.response.needs_fluid():
+            for face in st.response.loaded_faces():
+                add_panel(st.name, face, None, f"structures.{i}.response.faces")
+    if pos:
+        probes.position, probes.normal, probes.weight = np.array(pos), np.array(nrm), np.array(wts)
+    dup = {n for n in probes.names if probes.names.count(n) > 1}
+    if dup:
+        problems.append(("requests.pressure", f"duplicate probe names {sorted(dup)}"))
+
+    gauges = Gauges(position=np.zeros((0, dim - 1)))
+    gpos = []
+    for i, g in enumerate(s.requests.elevation):
+        key = f"requests.elevation.{i}"
+        if dim == 3 and g.y is None:
+            problems.append((key + ".y", "a 3-D gauge needs y"))
+            continue
+        p = np.array([g.x] if dim == 2 else [g.x, g.y], float)
+        if lo is not None and not _inside(p, lo[:-1], hi[:-1], 1e-6):
+            problems.append((key, f"gauge '{g.name}' at {p.tolist()} lies outside the domain"))
+        gauges.names.append(g.name)
+        gpos.append(p)
+    if gpos:
+        gauges.position = np.array(gpos)
+        gauges.bed = bed_z(gauges.position[:, 0])
+    levels = [lv for lv, *_ in still]
+    if levels:
+        gauges.still_level = float(max(levels))
+    elif blocks:
+        gauges.still_level = float(lo[-1]) if lo is not None else 0.0
+
+    vnames, vpos = [], []
+    for i, v in enumerate(s.requests.velocity):
+        key = f"requests.velocity.{i}.at"
+        try:
+            p = _vec(v.at, dim, key)
+        except GeometryError as exc:
+            problems.append((exc.key, str(exc)))
+            continue
+        if lo is not None and not _inside(p, lo, hi, 1e-6):
+            problems.append((key, f"velocity probe '{v.name}' at {p.tolist()} lies outside the domain"))
+        vnames.append(v.name)
+        vpos.append(p)
+
+    wave = s.wave
+    if wave is not None:
+        from .waves_check import check_wave
+
+        check_wave(wave, lo, hi, dim, problems, warns)
+
+    front_axis = None
+    if s.requests.front is not None:
+        front_axis = {"x": 0, "y": 1}[s.requests.front.axis]
+        if front_axis == 1 and dim == 2:
+            problems.append(("requests.front.axis", "axis y needs dimension 3"))
+    if (s.requests.pressure or s.requests.elevation or s.requests.velocity or s.requests.front
+            or s.requests.force or s.requests.crosscheck) and not (blocks or still or wave):
+        problems.append(("water", "the case requests fluid measurements but has no water"))
+
+    return Scene(
+        name=s.name, dim=dim, dp=dp, t_end=s.time.end, output_interval=s.time.output_interval,
+        checkpoint_wall_interval=s.time.checkpoint_wall_interval, rho0=s.fluid.density, g=s.fluid.gravity,
+        nu=s.fluid.kinematic_viscosity, tank_lo=lo, tank_hi=hi, periodic_axis=periodic, bed=bed,
+        water_blocks=blocks, still_water=still, wave=wave, structures=structures, tank=tank, probes=probes,
+        gauges=gauges, vprobe_names=vnames, vprobe_position=np.array(vpos) if vpos else np.zeros((0, dim)),
+        surfaces=surfaces, front_axis=front_axis,
+        snapshot_interval=s.requests.snapshots.interval if s.requests.snapshots else None, case=case)
+
+
+def emit_warnings(scene: Scene) -> None:
+    for key, msg in scene.warnings:
+        warnings.warn(f"{key}: {msg}", stacklevel=2)

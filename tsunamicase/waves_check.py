@@ -1,0 +1,48 @@
+"""Case-level checks of the wave maker: position, depth, and whether the wave can exist."""
+
+from __future__ import annotations
+
+import numpy as np
+
+SOLITARY_BREAKING = 0.78  # McCowan's limit H/h for a solitary wave
+
+
+def dispersion_k(period: float, depth: float, g: float = 9.81) -> float:
+    """Wavenumber k [rad m-1] of linear waves: omega^2 = g k tanh(k h), by Newton iteration."""
+    w2 = (2 * np.pi / period) ** 2
+    k = w2 / g / np.sqrt(np.tanh(w2 * depth / g))  # Eckart's approximation as a start
+    for _ in range(50):
+        f = g * k * np.tanh(k * depth) - w2
+        df = g * np.tanh(k * depth) + g * k * depth / np.cosh(k * depth) ** 2
+        dk = f / df
+        k -= dk
+        if abs(dk) < 1e-14 * k:
+            break
+    return float(k)
+
+
+def check_wave(wave, lo, hi, dim, problems, warns) -> None:
+    kind, w = wave.kind, wave.spec
+    key = f"wave.{kind}"
+    if lo is not None and not (lo[0] <= w.x0 <= hi[0]):
+        problems.append((key + ".x0", f"paddle position {w.x0} m lies outside the tank {lo[0]}..{hi[0]} m"))
+    if kind == "solitary_piston" and w.height / w.depth > SOLITARY_BREAKING:
+        warns.append((key + ".height", f"H/h0 = {w.height / w.depth:.3g} exceeds {SOLITARY_BREAKING} (McCowan): "
+                      "the solitary wave breaks near the paddle"))
+    if kind == "regular_piston":
+        k = dispersion_k(w.period, w.depth)
+        L = 2 * np.pi / k
+        hmax = 0.142 * L * np.tanh(k * w.depth)  # Miche's breaking limit
+        if w.height > hmax:
+            problems.append((key + ".height", f"H = {w.height} m exceeds the breaking limit {hmax:.3g} m "
+                             f"(Miche: 0.142 L tanh(kh), L = {L:.3g} m at depth {w.depth} m): this wave cannot be "
+                             "generated in that depth"))
+    if kind == "irregular_piston":
+        k = dispersion_k(w.tp, w.depth)
+        L = 2 * np.pi / k
+        hmax = 0.142 * L * np.tanh(k * w.depth)
+        if w.hm0 > hmax:
+            problems.append((key + ".hm0", f"Hm0 = {w.hm0} m exceeds the breaking limit {hmax:.3g} m at depth "
+                             f"{w.depth} m for Tp = {w.tp} s"))
+        if w.duration < 10 * w.tp:
+            warns.append((key + ".duration", "shorter than 10 peak periods: the sea state is poorly sampled"))
