@@ -389,7 +389,7 @@ def fema_hydrostatic(
     rho_s: float = RHO_SEDIMENT_FEMA,
     wall_height: float | None = None,
 ) -> CodeLoad:
-    """Hydrostatic force, FEMA P-646 (2008/2012), Eq. 6-3/6-4.
+    """Hydrostatic force, FEMA P-646 (2008; 2012 2nd ed.).
 
     ``F_h = 1/2 rho_s g b h_max^2`` with ``h_max = h_b`` the total water depth at the face
     and ``rho_s = 1200 kg m-3`` (sea water with sediment). When the wall is lower than the
@@ -437,7 +437,7 @@ PILE_DRAG_COEFFICIENTS: Mapping[str, float] = {"square": 2.0, "round": 1.2}
 
 
 def fema_drag_coefficient(width_to_depth: float | None = None, *, pile: str | None = None) -> float:
-    """Drag coefficient C_d, FEMA P-55 Coastal Construction Manual (2011), Table 8-2.
+    """Drag coefficient C_d, FEMA P-55 Coastal Construction Manual (2011), C_d table.
 
     Piles: ``pile="square"`` -> 2.0, ``pile="round"`` -> 1.2 (the ratio is not used).
     Otherwise by the ratio ``w/d`` of the obstruction's width to the depth it is
@@ -471,7 +471,7 @@ def _drag_table(width_to_depth: float) -> tuple[float, str | None]:
     r = _check_finite_nonneg("width_to_depth", width_to_depth)
     reason = None
     if r < 1.0:
-        reason = (f"width/depth ratio {r:g} < 1 is below FEMA P-55 Table 8-2 (starts at 1); "
+        reason = (f"width/depth ratio {r:g} < 1 is below the FEMA P-55 C_d table (starts at 1); "
                   "using its first bin, C_d = 1.25")
     for upper, cd in FEMA_DRAG_TABLE:
         if r <= upper:
@@ -491,7 +491,7 @@ def fema_drag(
     pile: str | None = None,
     drag_coefficient: float | None = None,
 ) -> CodeLoad:
-    """Hydrodynamic (drag) force, FEMA P-55 Coastal Construction Manual (2011), Eq. 8-6.
+    """Hydrodynamic (drag) force, FEMA P-55 Coastal Construction Manual (2011).
 
     ``F_d = 1/2 C_d rho V^2 A`` with ``A = b d`` the immersed area normal to the flow; per
     unit width ``1/2 C_d rho V^2 d``, uniform pressure ``1/2 C_d rho V^2`` over ``d``.
@@ -626,9 +626,8 @@ def osu(bore: BoreProperties, width: float, rho: float = RHO_WATER, g: float = G
     bore (jump) and a run-up term (``rho g h_c^2`` of the critical depth
     ``h_c = (q^2/g)^(1/3)`` of the bore's discharge ``q = h_j v_j``).
 
-    Validity: derived from bores over standing water and dry beds in the OSU Large Wave
-    Flume (quasi-steady bore force after the initial impulse); no numeric range is
-    given by the source.
+    Validity: fitted to bore experiments in the OSU Large Wave Flume (the sustained bore
+    force on a vertical wall); no numeric range is given by the source, so no check.
     """
     width, rho, g = _check_common(bore, width, rho, g)
     rng = _Range("osu")
@@ -786,8 +785,8 @@ def cch(
     ``F_s = 4.5 rho g h^2 b`` (``= 1/2 rho g h^2 b + 4 rho g h^2 b``), ``h = h_j`` the
     surge height, acting ``h`` above the base. Only the resultant is given.
 
-    Validity: walls on land at least ``3h`` high (as restated in FEMA P-646); with a
-    lower ``wall_height`` it warns (the source says to use a pressure distribution).
+    Validity: walls on land at least ``3h`` high (CCH 2000, restated in FEMA P-646); with a
+    lower ``wall_height`` it warns (lower walls need a pressure distribution instead).
     Standing water: warns, ``h = h_j``.
     """
     width, rho, g = _check_common(bore, width, rho, g)

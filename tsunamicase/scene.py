@@ -64,6 +64,8 @@ class Scene:
     front_axis: int | None
     snapshot_interval: float | None
     case: LoadedCase
+    paddle_motion: object | None = None  # tsunamicase.waves.PaddleMotion when the case has a wave maker
+    notes: list[str] = field(default_factory=list)  # what the resolved input implies (paddle stroke, ...)
     warnings: list[tuple[str, str]] = field(default_factory=list)
 
     @property
@@ -338,10 +340,16 @@ def _resolve(case, problems, warns) -> Scene:
         vpos.append(p)
 
     wave = s.wave
+    motion = None
+    notes: list[str] = []
     if wave is not None:
         from .waves_check import check_wave
 
-        check_wave(wave, lo, hi, dim, problems, warns)
+        motion = check_wave(wave, lo, hi, dim, problems, warns, s.fluid.gravity, case.base_dir, s.time.end)
+        if motion is not None:
+            notes.append(f"paddle ({wave.kind}): stroke {motion.stroke:.4g} m, peak velocity "
+                         f"{motion.max_velocity:.4g} m/s, " + ", ".join(
+                             f"{k} {v:.4g}" for k, v in motion.info.items() if isinstance(v, float)))
 
     front_axis = None
     if s.requests.front is not None:
@@ -358,7 +366,7 @@ def _resolve(case, problems, warns) -> Scene:
         nu=s.fluid.kinematic_viscosity, tank_lo=lo, tank_hi=hi, periodic_axis=periodic, bed=bed,
         water_blocks=blocks, still_water=still, wave=wave, structures=structures, tank=tank, probes=probes,
         gauges=gauges, vprobe_names=vnames, vprobe_position=np.array(vpos) if vpos else np.zeros((0, dim)),
-        surfaces=surfaces, front_axis=front_axis,
+        surfaces=surfaces, front_axis=front_axis, paddle_motion=motion, notes=notes,
         snapshot_interval=s.requests.snapshots.interval if s.requests.snapshots else None, case=case)
 
 

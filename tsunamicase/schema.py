@@ -262,8 +262,8 @@ class SPHOptions(Strict):
     boundary: Literal["dbc"] = Field("dbc", description="boundary condition: dynamic boundary particles")
     boundary_layers: int | None = Field(None, ge=1, description="boundary particle layers (default: enough for "
                                         "the kernel support)")
-    probe_offset: float = Field(1.0, ge=0, description="wall probes sample this many dp into the fluid along the "
-                                "face normal [dp]")
+    probe_offset: float | None = Field(None, ge=0, description="wall probes sample this many dp into the fluid "
+                                       "along the face normal [dp] (default: one smoothing length h)")
     dt_floor: PositiveFloat = Field(1e-4, description="stop as diverged when dt < dt_floor * starting dt [1]")
 
     def diffusion(self) -> DensityDiffusion | None:
@@ -281,6 +281,11 @@ class OpenFOAMOptions(Strict):
     max_alpha_co: PositiveFloat = Field(0.5, description="maximum interface Courant number [1]")
     threads: int = Field(1, ge=1, description="MPI processes (simple decomposition) [1]")
     keep_case: bool = Field(True, description="keep the OpenFOAM case directory in the run directory")
+    mesh: Literal["auto", "blockmesh", "castellated"] = Field(
+        "auto", description="mesh: blockmesh (box tank), castellated (stepped, orthogonal: beds and structures); "
+        "auto picks blockmesh when nothing lies inside the tank")
+    air_density: PositiveFloat = Field(1.2, description="density of the air phase [kg m-3]")
+    surface_tension: float = Field(0.07, ge=0, description="water-air surface tension [N m-1]")
 
 
 class SolverOptions(Strict):

@@ -21,7 +21,8 @@ def dispersion_k(period: float, depth: float, g: float = 9.81) -> float:
     return float(k)
 
 
-def check_wave(wave, lo, hi, dim, problems, warns) -> None:
+def check_wave(wave, lo, hi, dim, problems, warns, g=9.81, base_dir=None, t_end=None):
+    """Check the wave maker; return its PaddleMotion (or None when it cannot be made)."""
     kind, w = wave.kind, wave.spec
     key = f"wave.{kind}"
     if lo is not None and not (lo[0] <= w.x0 <= hi[0]):
@@ -46,3 +47,20 @@ def check_wave(wave, lo, hi, dim, problems, warns) -> None:
                              f"{w.depth} m for Tp = {w.tp} s"))
         if w.duration < 10 * w.tp:
             warns.append((key + ".duration", "shorter than 10 peak periods: the sea state is poorly sampled"))
+
+    if any(k.startswith(key) for k, _ in problems):
+        return None
+    from .waves import motion_for
+
+    try:
+        motion = motion_for(wave, g, base_dir, t_end)
+    except (OSError, ValueError) as exc:
+        problems.append((key + (".path" if kind == "file_piston" else ""), f"cannot make the paddle motion: {exc}"))
+        return None
+    if w.stroke_limit is not None and motion.stroke > w.stroke_limit:
+        problems.append((key + ".stroke_limit", f"the trajectory needs a stroke of {motion.stroke:.4g} m, more than "
+                         f"the limit {w.stroke_limit} m"))
+    if lo is not None and w.x0 + motion.x.max() > hi[0]:
+        problems.append((key + ".x0", f"the paddle would travel to x = {w.x0 + motion.x.max():.4g} m, beyond the "
+                         f"tank end {hi[0]} m"))
+    return motion

@@ -1,9 +1,13 @@
-"""2-node 3-D Euler-Bernoulli beam with rigid end offsets.
+"""2-node 3-D Timoshenko beam (exact two-node stiffness, Przemieniecki 1968) with rigid
+end offsets.
 
 Local axes: x along the beam, z the section depth direction (given by an orientation
 vector), y = z x x. Node DOFs ``[u, v, w, rx, ry, rz]``; bending in x-y uses ``Iz`` and
-``rz = dv/dx``, bending in x-z uses ``Iy`` and ``ry = -dw/dx``. An offset ``e`` puts the
-beam axis at ``node + e`` (studs behind the sheathing mid-plane).
+``rz``, bending in x-z uses ``Iy`` and ``ry`` (``ry = -dw/dx`` in the Euler-Bernoulli
+limit). Shear flexibility ``phi = 12 E I / (kappa G A L^2)`` matters for deep studs cut
+into short elements: without it the transverse stiffness 12EI/L^3 of a 140 mm deep stud
+in 25 mm elements would set a critical step several times smaller. An offset ``e`` puts
+the beam axis at ``node + e`` (studs behind the sheathing mid-plane).
 """
 
 from __future__ import annotations
@@ -28,8 +32,10 @@ def beam_frame(xa, xb, orient):
 
 
 @njit(cache=True)
-def beam_local_stiffness(L, E, G, A, Iy, Iz, J):
+def beam_local_stiffness(L, E, G, A, Iy, Iz, J, kappa=5.0 / 6.0):
     k = np.zeros((12, 12))
+    pz = 12.0 * E * Iz / (kappa * G * A * L * L) if kappa > 0 else 0.0
+    py = 12.0 * E * Iy / (kappa * G * A * L * L) if kappa > 0 else 0.0
     a = E * A / L
     k[0, 0] = k[6, 6] = a
     k[0, 6] = k[6, 0] = -a
@@ -37,7 +43,8 @@ def beam_local_stiffness(L, E, G, A, Iy, Iz, J):
     k[3, 3] = k[9, 9] = t
     k[3, 9] = k[9, 3] = -t
     # x-y plane (v, rz)
-    b1, b2, b3, b4 = 12 * E * Iz / L ** 3, 6 * E * Iz / L ** 2, 4 * E * Iz / L, 2 * E * Iz / L
+    q = E * Iz / (1.0 + pz)
+    b1, b2, b3, b4 = 12 * q / L ** 3, 6 * q / L ** 2, (4 + pz) * q / L, (2 - pz) * q / L
     k[1, 1] = k[7, 7] = b1
     k[1, 7] = k[7, 1] = -b1
     k[1, 5] = k[5, 1] = k[1, 11] = k[11, 1] = b2
@@ -45,7 +52,8 @@ def beam_local_stiffness(L, E, G, A, Iy, Iz, J):
     k[5, 5] = k[11, 11] = b3
     k[5, 11] = k[11, 5] = b4
     # x-z plane (w, ry)
-    c1, c2, c3, c4 = 12 * E * Iy / L ** 3, 6 * E * Iy / L ** 2, 4 * E * Iy / L, 2 * E * Iy / L
+    q = E * Iy / (1.0 + py)
+    c1, c2, c3, c4 = 12 * q / L ** 3, 6 * q / L ** 2, (4 + py) * q / L, (2 - py) * q / L
     k[2, 2] = k[8, 8] = c1
     k[2, 8] = k[8, 2] = -c1
     k[2, 4] = k[4, 2] = k[2, 10] = k[10, 2] = -c2
@@ -56,29 +64,24 @@ def beam_local_stiffness(L, E, G, A, Iy, Iz, J):
 
 
 @njit(cache=True)
-def beam_local_recovery(L):
-    """Rows: axial strain, v'' and w'' at end a, v'' and w'' at end b (5, 12)."""
+def beam_local_recovery(L, k, E, Iy, Iz):
+    """Rows: axial strain, then the curvatures (v'', w'') at end a and at end b (5, 12),
+    from the end moments of the local stiffness ``k`` (M / EI)."""
     r = np.zeros((5, 12))
     r[0, 0], r[0, 6] = -1.0 / L, 1.0 / L
-    for end in range(2):
-        s = 1.0 if end == 0 else -1.0       # x = 0 or x = L
-        row_v, row_w = 1 + 2 * end, 2 + 2 * end
-        # v'' ; rz = v'
-        r[row_v, 1], r[row_v, 7] = -6.0 / L ** 2 * s, 6.0 / L ** 2 * s
-        r[row_v, 5] = -4.0 / L if end == 0 else 2.0 / L
-        r[row_v, 11] = -2.0 / L if end == 0 else 4.0 / L
-        # w'' ; ry = -w'
-        r[row_w, 2], r[row_w, 8] = -6.0 / L ** 2 * s, 6.0 / L ** 2 * s
-        r[row_w, 4] = 4.0 / L if end == 0 else -2.0 / L
-        r[row_w, 10] = 2.0 / L if end == 0 else -4.0 / L
+    r[1] = -k[5] / (E * Iz)
+    r[2] = k[4] / (E * Iy)
+    r[3] = k[11] / (E * Iz)
+    r[4] = -k[10] / (E * Iy)
     return r
 
 
 @njit(cache=True)
-def beam_matrices(Xa, Xb, offsets, orient, E, G, A, Iy, Iz, J):
+def beam_matrices(Xa, Xb, offsets, orient, E, G, A, Iy, Iz, J, kappa):
     """Global-frame stiffness (n, 12, 12), recovery (n, 5, 12), frames and lengths.
 
-    Xa, Xb (n, 3) node coordinates, offsets (n, 2, 3), orient (n, 3), section arrays (n,).
+    Xa, Xb (n, 3) node coordinates, offsets (n, 2, 3), orient (n, 3), section arrays (n,);
+    ``kappa`` the shear correction (0: Euler-Bernoulli).
     """
     n = Xa.shape[0]
     K = np.empty((n, 12, 12))
@@ -88,9 +91,9 @@ def beam_matrices(Xa, Xb, offsets, orient, E, G, A, Iy, Iz, J):
     for e in range(n):
         R, L = beam_frame(Xa[e] + offsets[e, 0], Xb[e] + offsets[e, 1], orient[e])
         T = node_transform(R, offsets[e], 2)
-        kl = beam_local_stiffness(L, E[e], G[e], A[e], Iy[e], Iz[e], J[e])
+        kl = beam_local_stiffness(L, E[e], G[e], A[e], Iy[e], Iz[e], J[e], kappa)
         K[e] = T.T @ kl @ T
-        Rc[e] = beam_local_recovery(L) @ T
+        Rc[e] = beam_local_recovery(L, kl, E[e], Iy[e], Iz[e]) @ T
         frames[e] = R
         lengths[e] = L
     return K, Rc, frames, lengths

@@ -34,7 +34,7 @@ import numba
 import numpy as np
 from numba import prange
 
-from .kernels.cells import CellGrid, CellList
+from .kernels.cells import CellGrid, CellList, permute_into
 from .kernels.eos import make_tait
 from .kernels.rates import make_rates
 from .kernels.shepard import make_shepard
@@ -80,11 +80,19 @@ class ParticleState:
         return self.pos.shape[1]
 
     def reorder(self, perm: np.ndarray) -> None:
-        """Permute every per-particle array: ``a <- a[perm]``."""
+        """Permute every per-particle array: ``a <- a[perm]``.
+
+        Parallel, into spare buffers that are swapped in: the arrays held before the call are
+        recycled by the next call, so keep no references to them."""
+        spare = self.__dict__.setdefault("_spare", {})
         for name in _CORE:
-            setattr(self, name, getattr(self, name)[perm])
-        for k, a in self.extra.items():
-            self.extra[k] = a[perm]
+            a = getattr(self, name)
+            setattr(self, name, permute_into(a, perm, spare.get(name)))
+            spare[name] = a
+        for k in list(self.extra):
+            a = self.extra[k]
+            self.extra[k] = permute_into(a, perm, spare.get("extra:" + k))
+            spare["extra:" + k] = a
 
     def copy(self) -> "ParticleState":
         return ParticleState(self.pos.copy(), self.vel.copy(), self.rho.copy(), self.mass.copy(),
@@ -149,11 +157,11 @@ class ForceEvaluator:
             if self.shepard is None:
                 raise ValueError("this evaluator has no Shepard filter")
             out = np.empty_like(state.rho)
-            self.shepard(state.pos, state.rho, state.mass, state.kind, cl.cell_of, cl.segs, out)
+            self.shepard(state.pos, state.rho, state.mass, state.kind, cl.slot, cl.segs, out)
             state.rho = out
         self.pressure_all(state.rho, b.press)
         self.rates(state.pos, state.vel, state.rho, b.press, state.mass, state.kind,
-                   cl.cell_of, cl.segs, b.acc, b.drho, b.mu, b.xsph)
+                   cl.slot, cl.segs, b.acc, b.drho, b.mu, b.xsph)
         self.evaluations += 1
         self.particle_evaluations += state.n
         return b

@@ -41,6 +41,14 @@ def no_warnings():
         yield
 
 
+def _same_profile(got, expected, rel=1e-12) -> bool:
+    """Pressure profiles ((z, p), ...) equal vertex by vertex."""
+    assert got is not None and len(got) == len(expected), (got, expected)
+    for (zg, pg), (ze, pe) in zip(got, expected):
+        assert zg == pytest.approx(ze, rel=rel, abs=1e-12) and pg == pytest.approx(pe, rel=rel, abs=1e-9)
+    return True
+
+
 def _check_consistent(load: CodeLoad, width: float = B) -> None:
     """total = per width x width; the pressure profile integrates to the force."""
     assert load.width == width
@@ -62,7 +70,7 @@ def test_fema_hydrostatic_hand_calc(no_warnings):
     assert load.force_per_width == pytest.approx(1471.5, rel=1e-12)
     assert load.total_force == pytest.approx(2943.0, rel=1e-12)  # 1471.5 N/m * 2 m
     # base pressure rho_s g h = 1200 * 9.81 * 0.5 = 5886 Pa, zero at z = 0.5 m
-    assert load.pressure_profile == ((0.0, 5886.0), (0.5, 0.0))
+    assert _same_profile(load.pressure_profile, ((0.0, 5886.0), (0.5, 0.0)))
     assert load.centroid_height == pytest.approx(0.5 / 3)  # triangle: h/3 above the bed
     _check_consistent(load)
 
@@ -95,7 +103,7 @@ def test_fema_drag_code_velocity(no_warnings):
     assert load.force_per_width == pytest.approx(1532.8125, rel=1e-12)
     assert load.total_force == pytest.approx(3065.625, rel=1e-12)
     # uniform pressure 1/2 C_d rho V^2 = 3065.625 Pa over 0 <= z <= 0.5 m
-    assert load.pressure_profile == pytest.approx(((0.0, 3065.625), (0.5, 3065.625)))
+    assert _same_profile(load.pressure_profile, ((0.0, 3065.625), (0.5, 3065.625)))
     assert load.centroid_height == pytest.approx(0.25)
     _check_consistent(load)
 
@@ -174,10 +182,10 @@ def test_osu_standing_water_hand_calc(no_warnings):
     # 0.5*1000*9.81*0.5625 + 1000*0.5*4 + 1000*9.81^(1/3)*1 = 2759.0625 + 2000 + 2140.7026 = 6899.7651 N/m
     load = dc.osu(WET, B)
     assert load.force_per_width == pytest.approx(6899.7651, rel=1e-7)
-    # h_j v_j = 0.5 * 3 = 1.5 m2/s: third term 1000 * 9.81^(1/3) * 1.5^(4/3) = 2140.7026 * 1.7171 = 3675.88 N/m
+    # h_j v_j = 0.5 * 3 = 1.5 m2/s: third term 1000 * 9.81^(1/3) * 1.5^(4/3) = 2140.7026 * 1.717071 = 3675.74 N/m
     third = dc.osu(BoreProperties(h_j=0.5, v_j=3.0), 1.0).force_per_width - (1226.25 + 1000 * 0.5 * 9)
     assert third == pytest.approx(1000 * 9.81 ** (1 / 3) * 1.5 ** (4 / 3), rel=1e-12)
-    assert third == pytest.approx(3675.88, rel=1e-5)
+    assert third == pytest.approx(3675.74, rel=1e-5)
 
 
 def test_asakura_hand_calc(no_warnings):
@@ -186,7 +194,7 @@ def test_asakura_hand_calc(no_warnings):
     assert load.force_per_width == pytest.approx(11036.25, rel=1e-12)
     assert load.total_force == pytest.approx(22072.5, rel=1e-12)
     # p(0) = 3 rho g h = 3 * 9810 * 0.5 = 14715 Pa, zero at 3h = 1.5 m; centroid 3h/3 = 0.5 m
-    assert load.pressure_profile == pytest.approx(((0.0, 14715.0), (1.5, 0.0)))
+    assert _same_profile(load.pressure_profile, ((0.0, 14715.0), (1.5, 0.0)))
     assert load.centroid_height == pytest.approx(0.5)
     _check_consistent(load)
 
@@ -206,7 +214,7 @@ def test_ocadi_hand_calc(no_warnings):
     load = CODES["ocadi"](WET, B)
     assert load.force_per_width == pytest.approx(10791.0, rel=1e-12)
     # p1 = 2.2 rho g h_j = 2.2 * 9810 * 0.5 = 10791 Pa uniform over 0..0.25 m, to 0 at 0.25 + 1.5 = 1.75 m
-    assert load.pressure_profile == pytest.approx(((0.0, 10791.0), (0.25, 10791.0), (1.75, 0.0)))
+    assert _same_profile(load.pressure_profile, ((0.0, 10791.0), (0.25, 10791.0), (1.75, 0.0)))
     # centroid: (2697.75 N/m * 0.125 m + 8093.25 N/m * 0.75 m) / 10791 N/m = 6407.15625 / 10791 = 0.59375 m
     assert load.centroid_height == pytest.approx(0.59375, rel=1e-12)
     _check_consistent(load)
@@ -244,7 +252,7 @@ def test_okada_hand_calc(no_warnings):
     load = CODES["okada"](DRY, B)
     assert load.force_per_width == pytest.approx(9 * 1226.25, rel=1e-12)
     assert load.force_per_width == pytest.approx(11036.25, rel=1e-12)
-    assert load.pressure_profile == pytest.approx(((0.0, 14715.0), (1.5, 0.0)))
+    assert _same_profile(load.pressure_profile, ((0.0, 14715.0), (1.5, 0.0)))
     _check_consistent(load)
 
 
@@ -340,7 +348,7 @@ def test_fema_cd_every_integer_in_its_bin(ratio, no_warnings):
 
 
 def test_fema_cd_below_table_warns():
-    with pytest.warns(DesignCodeRangeWarning, match="below FEMA P-55 Table 8-2") as rec:
+    with pytest.warns(DesignCodeRangeWarning, match="below the FEMA P-55 C_d table") as rec:
         assert fema_drag_coefficient(0.5) == 1.25
     assert rec[0].filename == __file__  # attributed to the caller, not to design_codes.py
 
@@ -350,7 +358,7 @@ def test_fema_drag_narrow_face_warns_and_records():
     with pytest.warns(DesignCodeRangeWarning):
         load = dc.fema_drag(DRY, 0.2)
     assert load.inputs["C_d"] == 1.25
-    assert load.range_warnings and "below FEMA P-55" in load.range_warnings[0]
+    assert load.range_warnings and "below the FEMA P-55" in load.range_warnings[0]
 
 
 def test_fema_cd_piles(no_warnings):
@@ -669,11 +677,11 @@ def test_extract_vector_velocity_and_direction(no_warnings):
 def test_extract_then_evaluate(no_warnings):
     bore = extract_bore(T, _synthetic_rise(T), _synthetic_velocity(T))
     # OSU with h = 0.4 m, v = 3.5 m/s: 0.5*9810*0.16 + 1000*0.4*12.25 + 1000*9.81^(1/3)*(1.4)^(4/3)
-    #   = 784.8 + 4900 + 2140.7026 * 1.566 = 9037.26 N/m
+    #   = 784.8 + 4900 + 2140.7026 * 1.566165 = 784.8 + 4900 + 3352.69 = 9037.49 N/m
     load = dc.osu(bore, 1.0)
     expected = 784.8 + 4900.0 + 1000.0 * 9.81 ** (1 / 3) * 1.4 ** (4 / 3)
     assert load.force_per_width == pytest.approx(expected, rel=1e-9)
-    assert load.force_per_width == pytest.approx(9037.26, rel=1e-5)
+    assert load.force_per_width == pytest.approx(9037.49, rel=1e-5)
 
 
 def test_extract_no_bore_and_bad_inputs():

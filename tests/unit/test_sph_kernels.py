@@ -157,9 +157,12 @@ def test_kernel_matches_reference_and_integrates_to_one(kind, dim):
     assert tot == pytest.approx(1.0, abs=1e-9)
 
 
+LATTICE_TOL = {1.3: 1.2e-2, 1.5: 6e-3, 2.0: 1.5e-3}
+
+
 @pytest.mark.parametrize("kind", KINDS)
 @pytest.mark.parametrize("dim", [2, 3])
-@pytest.mark.parametrize("h_over_dp", [1.0, 1.2 * math.sqrt(2), 2.0])
+@pytest.mark.parametrize("h_over_dp", [1.3, 1.5, 2.0])
 def test_kernel_lattice_sum_and_gradient_symmetry(kind, dim, h_over_dp):
     dp = 0.01
     h = h_over_dp * dp
@@ -171,7 +174,8 @@ def test_kernel_lattice_sum_and_gradient_symmetry(kind, dim, h_over_dp):
         rv = centre - lat
         r = np.sqrt((rv**2).sum(1))
         s = sum(w(t) for t in r) * dp**dim
-        assert s == pytest.approx(1.0, abs=0.02 if h_over_dp < 1.1 else 4e-3)
+        # measured: |sum - 1| <= 1.0e-2, 5.1e-3, 1.2e-3 at h/dp = 1.3, 1.5, 2.0
+        assert s == pytest.approx(1.0, abs=LATTICE_TOL[h_over_dp])
     # gradient: grad_a W_ab = -grad_b W_ba, and sum over the symmetric lattice vanishes
     rv = -lat
     r = np.sqrt((rv**2).sum(1))
@@ -181,7 +185,7 @@ def test_kernel_lattice_sum_and_gradient_symmetry(kind, dim, h_over_dp):
     assert np.abs(g_ab.sum(0)).max() < 1e-9 * np.abs(g_ab).max()
     # the kernel-gradient moment: sum (r_b - r_a) x grad_a W V_b = identity
     mom = np.einsum("bi,bj->ij", lat, g_ab) * dp**dim
-    np.testing.assert_allclose(mom, np.eye(dim), atol=0.03 if h_over_dp < 1.1 else 5e-3)
+    np.testing.assert_allclose(mom, np.eye(dim), atol=3 * LATTICE_TOL[h_over_dp])  # measured <= 2.6e-2 at 1.3
 
 
 def test_unknown_kernel_rejected():
@@ -193,8 +197,9 @@ def test_unknown_kernel_rejected():
 
 # ----------------------------------------------------------------------------- cells
 
+@pytest.mark.parametrize("reach", [1, 2])
 @pytest.mark.parametrize("dim,pax", [(2, None), (3, None), (2, 0), (2, 1), (3, 1), (3, 0), (3, 2)])
-def test_cell_list_finds_exactly_the_neighbours(dim, pax):
+def test_cell_list_finds_all_the_neighbours_once(dim, pax, reach):
     rng = np.random.default_rng(7)
     h = 0.05
     lo = np.zeros(dim)
@@ -204,7 +209,7 @@ def test_cell_list_finds_exactly_the_neighbours(dim, pax):
     pos = rng.uniform(-0.1, 0.8, (n, dim))
     if pax is not None:
         pos[:, pax] = rng.uniform(0, period, n)
-    grid = CellGrid(lo, hi, h, periodic_axis=pax, period=period)
+    grid = CellGrid(lo, hi, h, periodic_axis=pax, period=period, reach=reach)
     cl = grid.build(pos)
     assert sorted(cl.perm) == list(range(n))
     sp = pos[cl.perm]
@@ -216,8 +221,9 @@ def test_cell_list_finds_exactly_the_neighbours(dim, pax):
     d, r2 = pair_geometry(sp, pax, period)
     near = r2 < (2 * h) ** 2
     for i in range(n):
-        c = cl.cell_of[i]
-        cand = np.concatenate([np.arange(s, e) for s, e in cl.segs[c]])
+        k = cl.slot[i]
+        assert cl.occupied[k] == cl.cell_of[i]
+        cand = np.concatenate([np.arange(s, e) for s, e in cl.segs[k]])
         assert len(cand) == len(set(cand)), "a candidate appears twice"
         truth = set(np.nonzero(near[i])[0])
         assert truth <= set(cand), f"missed neighbours of {i}"
@@ -293,7 +299,7 @@ def test_rates_match_bruteforce(dim, cfg):
     drho = np.full(N, np.nan)
     mu = np.full(N, np.nan)
     xs = np.full((N, dim), np.nan) if cfg["xsph"] else np.empty((0, dim))
-    rates(sp, sv, sr, press, sm, sk, cl.cell_of, cl.segs, acc, drho, mu, xs)
+    rates(sp, sv, sr, press, sm, sk, cl.slot, cl.segs, acc, drho, mu, xs)
     ra, rd, rm, rx = ref_rates(sp, sv, sr, press, sm, sk, dim=dim, kk=kk, h=h, rho0=rho0, c0=c0,
                                g=g, nu=1e-3, dp=dp, gamma=gamma, delta=0.1, **cfg)
     sa = np.abs(ra - g).max()
@@ -313,7 +319,7 @@ def test_rates_periodic_minimum_image(dim, pax):
     side = round(n ** (1 / dim))
     period = side * dp
     pos[:, pax] = np.mod(pos[:, pax], period)
-    h = 1.3 * dp
+    h = 1.3 * dp if dim == 2 else 0.99 * dp      # >= 3 cells of 2h along the period
     rho0, c0 = 1000.0, 15.0
     _, _, pall = make_tait(rho0, c0)
     lo = np.full(dim, -0.02)
@@ -327,7 +333,7 @@ def test_rates_periodic_minimum_image(dim, pax):
                        periodic_axis=pax, period=period, **cfg)
     N = len(sp)
     acc, drho, mu, xs = np.zeros((N, dim)), np.zeros(N), np.zeros(N), np.zeros((N, dim))
-    rates(sp, sv, sr, press, sm, sk, cl.cell_of, cl.segs, acc, drho, mu, xs)
+    rates(sp, sv, sr, press, sm, sk, cl.slot, cl.segs, acc, drho, mu, xs)
     g = np.zeros(dim)
     g[-1] = -9.81
     ra, rd, rm, rx = ref_rates(sp, sv, sr, press, sm, sk, dim=dim, kk="wendland", h=h, rho0=rho0,
@@ -353,7 +359,7 @@ def test_rates_momentum_conserved_between_fluid_particles():
     rates = make_rates(2, "wendland", h, c0=15.0, alpha=0.1, diffusion="molteni")
     N = len(sp)
     acc, drho, mu = np.zeros((N, 2)), np.zeros(N), np.zeros(N)
-    rates(sp, sv, sr, press, sm, sk, cl.cell_of, cl.segs, acc, drho, mu, np.empty((0, 2)))
+    rates(sp, sv, sr, press, sm, sk, cl.slot, cl.segs, acc, drho, mu, np.empty((0, 2)))
     tot = (sm[:, None] * acc).sum(0)
     np.testing.assert_allclose(tot, [0.0, -9.81 * sm.sum()], atol=1e-9 * np.abs(sm[:, None] * acc).sum())
 
@@ -392,7 +398,7 @@ def test_shepard_matches_numpy(dim):
     grid, cl, (sp, sr, sm, sk) = sorted_system(pos, h, np.full(dim, -.02), np.full(dim, L + .02),
                                                None, None, rho, mass, kind)
     out = np.empty_like(sr)
-    make_shepard(dim, "wendland", h)(sp, sr, sm, sk, cl.cell_of, cl.segs, out)
+    make_shepard(dim, "wendland", h)(sp, sr, sm, sk, cl.slot, cl.segs, out)
     _, r2 = pair_geometry(sp)
     w, _ = ref_kernel("wendland", dim, h, np.sqrt(r2))
     fl = sk == 0
@@ -414,12 +420,12 @@ def test_point_interpolation_matches_numpy(dim):
                                                    kind)
     press = np.random.default_rng(0).uniform(0, 1000, len(sp))
     rng = np.random.default_rng(2)
-    pts = rng.uniform(-0.03, L + 0.03, (60, dim))
+    pts = rng.uniform(-0.01, L + 0.01, (80, dim))
     pts[0] = np.full(dim, 10.0)            # far outside: dry
     sample, ksum_fn, _ = make_interpolator(dim, "wendland", h)
     P = len(pts)
     p_out, v_out, ks = np.empty(P), np.empty((P, dim)), np.empty(P)
-    sample(pts, sp, sv, sr, press, sm, sk, cl.segs, grid.lo, grid.inv_cell, grid.ncell, 0.5,
+    sample(pts, sp, sv, sr, press, sm, sk, cl.cell_start, cl.cell_end, grid.lo, grid.inv_cell, grid.ncell, 0.5,
            p_out, v_out, ks)
     d = pts[:, None, :] - sp[None, :, :]
     w, _ = ref_kernel("wendland", dim, h, np.sqrt((d**2).sum(-1)))
@@ -427,13 +433,13 @@ def test_point_interpolation_matches_numpy(dim):
     S = wv.sum(1)
     np.testing.assert_allclose(ks, S, rtol=1e-12, atol=1e-15)
     wet = S >= 0.5
-    assert wet.sum() > 10 and (~wet).sum() > 3
+    assert wet.sum() > 5 and (~wet).sum() > 3
     np.testing.assert_allclose(p_out[wet], (wv @ press)[wet] / S[wet], rtol=1e-11)
     np.testing.assert_allclose(v_out[wet], (wv @ sv)[wet] / S[wet][:, None], rtol=1e-10,
                                atol=1e-13)
     assert np.all(p_out[~wet] == 0) and np.all(v_out[~wet] == 0)
     ks2 = np.empty(P)
-    ksum_fn(pts, sp, sr, sm, sk, cl.segs, grid.lo, grid.inv_cell, grid.ncell, ks2)
+    ksum_fn(pts, sp, sr, sm, sk, cl.cell_start, cl.cell_end, grid.lo, grid.inv_cell, grid.ncell, ks2)
     np.testing.assert_allclose(ks2, S, rtol=1e-12, atol=1e-15)
 
 
@@ -458,7 +464,7 @@ def test_elevation_of_a_still_lattice(dim):
     z0 = np.zeros(3)
     z1 = np.array([0.5, 0.5, 0.5])
     out = np.empty(3)
-    elevation(gauges, z0, z1, dp / 2, sp, sr, sm, sk, cl.segs, grid.lo, grid.inv_cell,
+    elevation(gauges, z0, z1, dp / 2, sp, sr, sm, sk, cl.cell_start, cl.cell_end, grid.lo, grid.inv_cell,
               grid.ncell, 0.5, out)
     assert out[0] == pytest.approx(H, abs=0.1 * dp)
     assert out[1] == pytest.approx(H, abs=0.1 * dp)

@@ -26,6 +26,8 @@ def validate(case: Path = CaseArg, set_: Optional[list[str]] = SetOpt) -> None:
     except CaseError as exc:
         fail(exc.problems)
     print_warnings(scene.warnings)
+    for note in scene.notes:
+        typer.echo(f"note: {note}")
     typer.echo(f"{case}: valid ({loaded.spec.dimension}-D, dp = {loaded.spec.resolution.dp} m)")
 
 

@@ -5,6 +5,14 @@ and returns ``numba.njit`` functions (float64, no fastmath, ``cache=False``). Pe
 arrays: positions/velocities (N, dim) float64 with dim 2 = (x, z) or 3 = (x, y, z), gravity
 along the last axis; scalars (N,) float64; ``kind`` (N,) integer, 0 fluid, 1 boundary.
 """
+import os as _os
+
+# numba's OpenMP layer spins its idle threads; on a shared (loaded) 2-core machine that makes
+# 2 threads slower than 1 (measured here: a 1,300-particle rate evaluation 7.7 ms instead of
+# 0.37 ms). Passive waiting costs nothing measurable when the machine is idle. Only a default:
+# the OpenMP runtime reads it at its first parallel launch, and a user's setting wins.
+_os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
+
 from .cells import CellGrid, CellList, make_cells, make_wrap
 from .eos import hydrostatic_density, make_tait, tait_B
 from .interpolate import make_interpolator

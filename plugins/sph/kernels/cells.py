@@ -1,27 +1,29 @@
-"""Cell-linked list: particles binned in cells of size >= 2h (the kernel support), sorted by cell.
+"""Cell-linked list: particles binned in cells of size >= 2h/K (K = ``reach``, default 1, i.e.
+cells of the kernel support 2h), sorted by cell by a counting sort.
 
-Cells are numbered ``c = k0 + n0 * (k1 + n1 * k2)`` (axis 0 fastest), so the three cells
-``k0-1, k0, k0+1`` of one row along axis 0 are consecutive and, once particles are sorted by
-cell, their particles form ONE contiguous index range. For every cell the list therefore keeps
-the ``3**(dim-1)`` index ranges ("segments") that hold all the candidates of a particle in that
-cell (``2 * 3**(dim-1)`` when axis 0 is periodic, because a row then wraps). A gather loop is::
+Cells are numbered ``c = k0 + n0 * (k1 + n1 * k2)`` (axis 0 fastest), so the 2K+1 cells
+``k0-K .. k0+K`` of one row along axis 0 are consecutive and, once particles are sorted by
+cell, their particles form ONE contiguous index range. For every OCCUPIED cell the list keeps
+the ``(2K+1)**(dim-1)`` index ranges ("segments") that hold all the candidates of a particle in
+that cell (twice as many when axis 0 is periodic, because a row then wraps); ``slot[i]`` is
+the row of particle i's cell in ``segs``. A gather loop is::
 
-    c = cell_of[i]
+    k = slot[i]
     for s in range(segs.shape[1]):
-        for j in range(segs[c, s, 0], segs[c, s, 1]):
+        for j in range(segs[k, s, 0], segs[k, s, 1]):
             ...   # candidate j, test r_ij < 2h
 
 Workflow each time neighbours are needed (positions changed)::
 
     grid = CellGrid(lo, hi, h, periodic_axis=None)
-    cl = grid.build(pos)            # wraps nothing, reads pos only
+    cl = grid.build(pos)            # reads pos only
     pos = pos[cl.perm]; ...         # permute EVERY per-particle array with cl.perm
-    # cl.cell_of is already in the new (sorted) order; cl.segs indexes the sorted arrays
+    # cl.cell_of / cl.slot are already in the new (sorted) order; cl.segs indexes sorted arrays
 
 Particles outside the box ``[lo, hi)`` are clamped into the edge cells (still correct, since
 distances use true positions; the driver counts them as outside). One axis may be periodic
-with period ``L``: the cells along it tile ``[lo, lo+L)`` exactly (``n = floor(L/2h) >= 3``),
-rows wrap, and the distance vector must use the minimum image (done in the rate kernels).
+with period ``L``: the cells along it tile ``[lo, lo+L)`` exactly (``n = floor(L K/2h) >= 2K+1``),
+rows wrap, and the distance vector must use the minimum image (done in the kernels).
 Positions on the periodic axis should be wrapped into ``[lo, lo+L)`` (``make_wrap``).
 """
 from __future__ import annotations
@@ -41,24 +43,34 @@ class CellList:
     cell_of: (N,) cell index of each particle, in the SORTED order (after applying perm).
     perm: (N,) permutation; ``new_array = old_array[perm]`` sorts by cell (stable).
     cell_start, cell_end: (ncell_total,) range of sorted indices of each cell.
-    segs: (ncell_total, nseg, 2) candidate index ranges of each cell's neighbourhood.
+    slot: (N,) row of each (sorted) particle's cell in ``segs``.
+    segs: (n_occupied, nseg, 2) candidate index ranges [start, end) of each occupied cell's
+      neighbourhood (the kernels' neighbour structure).
+    occupied: (n_occupied,) the cell index of each row of ``segs``.
     """
 
     cell_of: np.ndarray
     perm: np.ndarray
     cell_start: np.ndarray
     cell_end: np.ndarray
+    slot: np.ndarray
     segs: np.ndarray
+    occupied: np.ndarray
 
 
-def make_cells(dim: int, periodic_axis: int | None = None):
-    """Jitted cell-list builders for ``dim``; returns ``(build_cells, build_segments, point_cell)``.
+def make_cells(dim: int, periodic_axis: int | None = None, reach: int = 1):
+    """Jitted cell-list builders for ``dim``; returns
+    ``(build_cells, build_segments, point_cell, cell_segments)``:
 
     * ``build_cells(pos, lo, inv_cell, ncell) -> (cell_of_sorted, perm, cell_start, cell_end)``
       with ``pos`` (N, dim) float64, ``lo`` (dim,) float64, ``inv_cell`` (dim,) float64 (1/cell
       size per axis), ``ncell`` (dim,) int64. Counting sort, stable.
-    * ``build_segments(cell_start, cell_end, ncell) -> segs`` (ncell_total, nseg, 2) int64.
+    * ``build_segments(cell_start, cell_end, ncell, cell_of_sorted) -> (slot, segs, occupied)``.
     * ``point_cell(x, lo, inv_cell, ncell) -> int`` the (clamped / wrapped) cell of a point ``x``.
+    * ``cell_segments(c, cell_start, cell_end, ncell, segs, k)`` fills ``segs[k]`` for cell c
+      (any cell, occupied or not: used for probes).
+
+    ``reach`` K: neighbours lie within K cells (cell size >= 2h/K); rows span 2K+1 cells.
     """
     if dim not in (2, 3):
         raise ValueError("dim must be 2 or 3")
@@ -67,7 +79,11 @@ def make_cells(dim: int, periodic_axis: int | None = None):
         raise ValueError("periodic_axis out of range")
     DIM = dim
     THREE = dim == 3
-    NROWS = 3 ** (dim - 1)
+    K = int(reach)
+    if K < 1:
+        raise ValueError("reach must be >= 1")
+    W = 2 * K + 1
+    NROWS = W ** (dim - 1)
     WRAP0 = pax == 0
     NSEG = NROWS * (2 if WRAP0 else 1)
     PAX = pax
@@ -133,57 +149,79 @@ def make_cells(dim: int, periodic_axis: int | None = None):
             fill[c] = k + 1
         return cell_sorted, perm, cell_start, cell_end
 
-    @numba.njit(cache=False, parallel=True)
-    def build_segments(cell_start, cell_end, ncell):
+    @numba.njit(cache=False)
+    def cell_segments(c, cell_start, cell_end, ncell, segs, slot):
+        """Fill ``segs[slot, :, :]`` with the candidate ranges of cell ``c``'s neighbourhood."""
         n0 = ncell[0]
         n1 = ncell[1]
         n2 = ncell[2] if THREE else 1
-        ntot = n0 * n1 * n2
-        segs = np.zeros((ntot, NSEG, 2), np.int64)
-        for c in prange(ntot):
-            k0 = c % n0
-            rest = c // n0
-            k1 = rest % n1
-            k2 = rest // n1
-            for row in range(NROWS):
-                o1 = row % 3 - 1
-                o2 = row // 3 - 1
-                j1 = k1 + o1
-                if PAX == 1:
-                    j1 = j1 % n1
-                elif j1 < 0 or j1 >= n1:
+        for s in range(NSEG):
+            segs[slot, s, 0] = 0
+            segs[slot, s, 1] = 0
+        k0 = c % n0
+        rest = c // n0
+        k1 = rest % n1
+        k2 = rest // n1
+        for row in range(NROWS):
+            o1 = row % W - K
+            o2 = row // W - K
+            j1 = k1 + o1
+            if PAX == 1:
+                j1 = j1 % n1
+            elif j1 < 0 or j1 >= n1:
+                continue
+            base = j1 * n0
+            if THREE:
+                j2 = k2 + o2
+                if PAX == 2:
+                    j2 = j2 % n2
+                elif j2 < 0 or j2 >= n2:
                     continue
-                base = j1 * n0
-                if THREE:
-                    j2 = k2 + o2
-                    if PAX == 2:
-                        j2 = j2 % n2
-                    elif j2 < 0 or j2 >= n2:
-                        continue
-                    base += j2 * n0 * n1
-                if WRAP0:
-                    s = 2 * row
-                    if k0 == 0:
-                        segs[c, s, 0] = cell_start[base]
-                        segs[c, s, 1] = cell_end[base + 1]
-                        segs[c, s + 1, 0] = cell_start[base + n0 - 1]
-                        segs[c, s + 1, 1] = cell_end[base + n0 - 1]
-                    elif k0 == n0 - 1:
-                        segs[c, s, 0] = cell_start[base + n0 - 2]
-                        segs[c, s, 1] = cell_end[base + n0 - 1]
-                        segs[c, s + 1, 0] = cell_start[base]
-                        segs[c, s + 1, 1] = cell_end[base]
-                    else:
-                        segs[c, s, 0] = cell_start[base + k0 - 1]
-                        segs[c, s, 1] = cell_end[base + k0 + 1]
+                base += j2 * n0 * n1
+            if WRAP0:
+                s = 2 * row
+                x0 = k0 - K
+                x1 = k0 + K
+                if x0 < 0:
+                    segs[slot, s, 0] = cell_start[base]
+                    segs[slot, s, 1] = cell_end[base + x1]
+                    segs[slot, s + 1, 0] = cell_start[base + n0 + x0]
+                    segs[slot, s + 1, 1] = cell_end[base + n0 - 1]
+                elif x1 > n0 - 1:
+                    segs[slot, s, 0] = cell_start[base + x0]
+                    segs[slot, s, 1] = cell_end[base + n0 - 1]
+                    segs[slot, s + 1, 0] = cell_start[base]
+                    segs[slot, s + 1, 1] = cell_end[base + x1 - n0]
                 else:
-                    x0 = k0 - 1 if k0 > 0 else 0
-                    x1 = k0 + 1 if k0 < n0 - 1 else n0 - 1
-                    segs[c, row, 0] = cell_start[base + x0]
-                    segs[c, row, 1] = cell_end[base + x1]
-        return segs
+                    segs[slot, s, 0] = cell_start[base + x0]
+                    segs[slot, s, 1] = cell_end[base + x1]
+            else:
+                x0 = k0 - K if k0 >= K else 0
+                x1 = k0 + K if k0 + K < n0 else n0 - 1
+                segs[slot, row, 0] = cell_start[base + x0]
+                segs[slot, row, 1] = cell_end[base + x1]
 
-    return build_cells, build_segments, point_cell
+    @numba.njit(cache=False, parallel=True)
+    def build_segments(cell_start, cell_end, ncell, cell_sorted):
+        n = cell_sorted.shape[0]
+        slot = np.empty(n, np.int64)
+        nocc = 0
+        prev = -1
+        for i in range(n):
+            c = cell_sorted[i]
+            if c != prev:
+                nocc += 1
+                prev = c
+            slot[i] = nocc - 1
+        occ = np.empty(nocc, np.int64)
+        for i in range(n):
+            occ[slot[i]] = cell_sorted[i]
+        segs = np.empty((nocc, NSEG, 2), np.int64)
+        for k in prange(nocc):
+            cell_segments(occ[k], cell_start, cell_end, ncell, segs, k)
+        return slot, segs, occ
+
+    return build_cells, build_segments, point_cell, cell_segments
 
 
 def make_wrap(axis: int, lo: float, period: float):
@@ -212,15 +250,19 @@ class CellGrid:
     float64, ``cell_size`` (dim,) float64, ``periodic_axis`` (int or None), ``period``.
     """
 
-    def __init__(self, lo, hi, h, *, periodic_axis=None, period=None, cell_size=None):
+    def __init__(self, lo, hi, h, *, periodic_axis=None, period=None, cell_size=None,
+                 reach=1):
         lo = np.asarray(lo, np.float64).copy()
         hi = np.asarray(hi, np.float64).copy()
         dim = lo.shape[0]
         if dim not in (2, 3) or hi.shape != lo.shape:
             raise ValueError("lo and hi must both have 2 or 3 components")
-        size = 2.0 * float(h) if cell_size is None else float(cell_size)
-        if size < 2.0 * float(h) * (1.0 - 1e-12):
-            raise ValueError("cell size must be at least the kernel support 2h")
+        reach = int(reach)
+        if reach < 1:
+            raise ValueError("reach must be >= 1")
+        size = 2.0 * float(h) / reach if cell_size is None else float(cell_size)
+        if size * reach < 2.0 * float(h) * (1.0 - 1e-12):
+            raise ValueError("cell size times reach must be at least the kernel support 2h")
         ncell = np.empty(dim, np.int64)
         csize = np.empty(dim, np.float64)
         for d in range(dim):
@@ -228,9 +270,9 @@ class CellGrid:
                 if period is None:
                     raise ValueError("a periodic axis needs its period")
                 n = int(math.floor(period / size * (1.0 + 1e-12)))
-                if n < 3:
-                    raise ValueError(f"periodic axis needs at least 3 cells of size >= 2h; "
-                                     f"period {period} gives {n}")
+                if n < 2 * reach + 1:
+                    raise ValueError(f"periodic axis needs at least {2 * reach + 1} cells of "
+                                     f"size >= 2h/{reach}; period {period} gives {n}")
                 ncell[d] = n
                 csize[d] = period / n
                 hi[d] = lo[d] + period
@@ -248,15 +290,17 @@ class CellGrid:
         self.periodic_axis = periodic_axis
         self.period = None if periodic_axis is None else float(period)
         self.ncell_total = int(np.prod(ncell))
-        self._build_cells, self._build_segments, self.point_cell = make_cells(dim, periodic_axis)
+        self.reach = reach
+        (self._build_cells, self._build_segments, self.point_cell,
+         self.cell_segments) = make_cells(dim, periodic_axis, reach)
         self.wrap = (None if periodic_axis is None
                      else make_wrap(periodic_axis, lo[periodic_axis], period))
 
     def build(self, pos: np.ndarray) -> CellList:
         """Bin ``pos`` (N, dim) float64 and return the sorted cell list (pos is not modified)."""
         cell_of, perm, cs, ce = self._build_cells(pos, self.lo, self.inv_cell, self.ncell)
-        segs = self._build_segments(cs, ce, self.ncell)
-        return CellList(cell_of, perm, cs, ce, segs)
+        slot, segs, occ = self._build_segments(cs, ce, self.ncell, cell_of)
+        return CellList(cell_of, perm, cs, ce, slot, segs, occ)
 
     def outside(self, pos: np.ndarray) -> np.ndarray:
         """Boolean mask of particles outside the box (periodic axis never counts)."""
@@ -266,3 +310,33 @@ class CellGrid:
                 continue
             m |= (pos[:, d] < self.lo[d]) | (pos[:, d] >= self.hi[d])
         return m
+
+
+@numba.njit(cache=True, parallel=True)
+def permute_1d(src, perm, dst):
+    """dst[k] = src[perm[k]] (parallel; dst must not alias src)."""
+    for k in prange(perm.shape[0]):
+        dst[k] = src[perm[k]]
+
+
+@numba.njit(cache=True, parallel=True)
+def permute_2d(src, perm, dst):
+    """dst[k, :] = src[perm[k], :] (parallel; dst must not alias src)."""
+    m = src.shape[1]
+    for k in prange(perm.shape[0]):
+        p = perm[k]
+        for d in range(m):
+            dst[k, d] = src[p, d]
+
+
+def permute_into(src: np.ndarray, perm: np.ndarray, dst: np.ndarray | None = None) -> np.ndarray:
+    """``src[perm]`` written into ``dst`` (allocated when None or mismatched); returns dst."""
+    if dst is None or dst.shape != src.shape or dst.dtype != src.dtype or dst is src:
+        dst = np.empty_like(src)
+    if src.ndim == 1:
+        permute_1d(src, perm, dst)
+    elif src.ndim == 2 and src.flags.c_contiguous:
+        permute_2d(src, perm, dst)
+    else:
+        dst[...] = src[perm]
+    return dst

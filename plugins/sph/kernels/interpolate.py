@@ -5,22 +5,23 @@ Both use FLUID particles only, as DualSPHysics' MeasureTool.
 ``make_interpolator(dim, kernel_kind, h, periodic_axis=None, period=None)`` returns
 ``(sample_points, kernel_sum_points, elevation)``, all jitted and parallel over points:
 
-* ``sample_points(points, pos, vel, rho, press, mass, kind, segs, lo, inv_cell, ncell,
+* ``sample_points(points, pos, vel, rho, press, mass, kind, cell_start, cell_end, lo, inv_cell, ncell,
   kc_limit, p_out, v_out, ksum_out)``: points (P, dim) float64. With
   ``S = sum_b (m_b/rho_b) W(|x - r_b|)`` (the kernel sum, written to ksum_out (P,)),
   ``p_out[k] = sum_b P_b W_b (m_b/rho_b) / S`` and ``v_out[k, :]`` likewise (Shepard-normalised),
   or 0 where ``S < kc_limit`` (a dry point: DualSPHysics' KClimit, default 0.5, with its dummy
   value 0). ``p_out`` (P,), ``v_out`` (P, dim) float64.
-* ``kernel_sum_points(points, pos, rho, mass, kind, segs, lo, inv_cell, ncell, out)``: S only.
-* ``elevation(gauges, z0, z1, dz, pos, rho, mass, kind, segs, lo, inv_cell, ncell, threshold,
+* ``kernel_sum_points(points, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, out)``: S only.
+* ``elevation(gauges, z0, z1, dz, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, threshold,
   out)``: gauges (G, dim-1) float64 = the horizontal position (x) or (x, y) of each vertical
   line; z0, z1 (G,) float64 the bottom (bed) and top of the scan; dz the scan step (dp/2).
   S is sampled at z0, z0+dz, ... <= z1; ``out[g]`` (G,) is the highest z where S >= threshold
   (0.5), refined by linear interpolation of S to the crossing with the next (dry) sample;
   z0 when no sample is wet; z1 when the top sample is wet.
 
-``lo, inv_cell, ncell`` are ``CellGrid.lo, .inv_cell, .ncell``; ``segs`` is ``CellList.segs`` of
-the current (sorted) particle arrays. Points outside the grid box are clamped into the edge
+``lo, inv_cell, ncell`` are ``CellGrid.lo, .inv_cell, .ncell`` and ``reach`` must be the grid's;
+``cell_start, cell_end`` are ``CellList.cell_start, .cell_end`` of the current (sorted) particle
+arrays. Points outside the grid box are clamped into the edge
 cells (correct: distances use true positions).
 """
 from __future__ import annotations
@@ -36,9 +37,11 @@ from .smoothing import make_kernel
 
 
 def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
-                      periodic_axis: int | None = None, period: float | None = None):
+                      periodic_axis: int | None = None, period: float | None = None,
+                      reach: int = 1):
     w_ker, _ = make_kernel(kernel_kind, dim, h)
-    _, _, point_cell = make_cells(dim, periodic_axis)
+    _, _, point_cell, cell_segments = make_cells(dim, periodic_axis, reach)
+    NSEG = (2 * reach + 1) ** (dim - 1) * (2 if periodic_axis == 0 else 1)
     THREE = dim == 3
     ZA = dim - 1
     SUPP2 = (2.0 * float(h)) ** 2
@@ -80,15 +83,17 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
         return ksum, psum
 
     @numba.njit(cache=False, parallel=True)
-    def sample_points(points, pos, vel, rho, press, mass, kind, segs, lo, inv_cell, ncell,
+    def sample_points(points, pos, vel, rho, press, mass, kind, cell_start, cell_end, lo, inv_cell, ncell,
                       kc_limit, p_out, v_out, ksum_out):
         for k in prange(points.shape[0]):
             x = points[k, 0]
             z = points[k, ZA]
             y = points[k, 1] if THREE else 0.0
-            c = point_cell(points[k], lo, inv_cell, ncell)
+            segs = np.empty((1, NSEG, 2), np.int64)
+            cell_segments(point_cell(points[k], lo, inv_cell, ncell), cell_start, cell_end,
+                          ncell, segs, 0)
             vacc = np.zeros(pos.shape[1])
-            ksum, psum = _gather(x, y, z, pos, vel, rho, press, mass, kind, segs, c, True, vacc)
+            ksum, psum = _gather(x, y, z, pos, vel, rho, press, mass, kind, segs, 0, True, vacc)
             ksum_out[k] = ksum
             if ksum >= kc_limit and ksum > 0.0:
                 p_out[k] = psum / ksum
@@ -100,18 +105,20 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
                     v_out[k, d] = 0.0
 
     @numba.njit(cache=False, parallel=True)
-    def kernel_sum_points(points, pos, rho, mass, kind, segs, lo, inv_cell, ncell, out):
+    def kernel_sum_points(points, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, out):
         dummy = np.zeros(0)
         for k in prange(points.shape[0]):
             x = points[k, 0]
             z = points[k, ZA]
             y = points[k, 1] if THREE else 0.0
-            c = point_cell(points[k], lo, inv_cell, ncell)
-            ksum, _ = _gather(x, y, z, pos, pos, rho, rho, mass, kind, segs, c, False, dummy)
+            segs = np.empty((1, NSEG, 2), np.int64)
+            cell_segments(point_cell(points[k], lo, inv_cell, ncell), cell_start, cell_end,
+                          ncell, segs, 0)
+            ksum, _ = _gather(x, y, z, pos, pos, rho, rho, mass, kind, segs, 0, False, dummy)
             out[k] = ksum
 
     @numba.njit(cache=False, parallel=True)
-    def elevation(gauges, z0, z1, dz, pos, rho, mass, kind, segs, lo, inv_cell, ncell,
+    def elevation(gauges, z0, z1, dz, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell,
                   threshold, out):
         ng = gauges.shape[0]
         nz = 1
@@ -135,8 +142,10 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
             if THREE:
                 p[1] = y
             p[ZA] = z
-            c = point_cell(p, lo, inv_cell, ncell)
-            s, _ = _gather(x, y, z, pos, pos, rho, rho, mass, kind, segs, c, False, dummy)
+            segs = np.empty((1, NSEG, 2), np.int64)
+            cell_segments(point_cell(p, lo, inv_cell, ncell), cell_start, cell_end, ncell,
+                          segs, 0)
+            s, _ = _gather(x, y, z, pos, pos, rho, rho, mass, kind, segs, 0, False, dummy)
             ks[g, k] = s
         for g in range(ng):
             top = -1

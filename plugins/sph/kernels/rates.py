@@ -2,13 +2,13 @@
 
 ``make_rates(dim, kernel_kind, h, *, rho0, c0, gravity, ...)`` returns the jitted function::
 
-    rates(pos, vel, rho, press, mass, kind, cell_of, segs, acc, drho, mu, xsph)
+    rates(pos, vel, rho, press, mass, kind, slot, segs, acc, drho, mu, xsph)
 
 Inputs (N particles, all sorted by cell as ``CellGrid.build`` prescribes):
 
 * ``pos``, ``vel``: (N, dim) float64; ``rho``, ``press``, ``mass``: (N,) float64;
 * ``kind``: (N,) integer, 0 = fluid, 1 = boundary (fixed or moving DBC particle);
-* ``cell_of``: (N,) int64 and ``segs``: (ncell, nseg, 2) int64 from ``CellList``.
+* ``slot``: (N,) int64 and ``segs``: (n_occupied, nseg, 2) int64 from ``CellList``.
 
 Outputs (written, never read; no races, each particle sums over its own neighbours):
 
@@ -130,7 +130,7 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
         return RHO0 * ((1.0 + x) ** INV_GAMMA - 1.0)
 
     @numba.njit(cache=False, parallel=True)
-    def _sps_tau(pos, vel, rho, mass, kind, cell_of, segs, tau):
+    def _sps_tau(pos, vel, rho, mass, kind, slot, segs, tau):
         n = pos.shape[0]
         nseg = segs.shape[1]
         for i in prange(n):
@@ -150,7 +150,7 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
             gyy = 0.0
             gyz = 0.0
             gzz = 0.0
-            c = cell_of[i]
+            c = slot[i]
             for s in range(nseg):
                 for j in range(segs[c, s, 0], segs[c, s, 1]):
                     dx = xi - pos[j, 0]
@@ -206,12 +206,12 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
                 tau[i, 2] = one_rho * (two_v * gzz + sumsps)
 
     @numba.njit(cache=False, parallel=True)
-    def rates(pos, vel, rho, press, mass, kind, cell_of, segs, acc, drho, mu, xsph_out):
+    def rates(pos, vel, rho, press, mass, kind, slot, segs, acc, drho, mu, xsph_out):
         n = pos.shape[0]
         nseg = segs.shape[1]
         if SPS:
             tau = np.empty((n, NT))
-            _sps_tau(pos, vel, rho, mass, kind, cell_of, segs, tau)
+            _sps_tau(pos, vel, rho, mass, kind, slot, segs, tau)
         else:
             tau = np.empty((1, NT))
         for i in prange(n):
@@ -244,7 +244,7 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
                     t_xx = tau[i, 0]
                     t_xz = tau[i, 1]
                     t_zz = tau[i, 2]
-            c = cell_of[i]
+            c = slot[i]
             for s in range(nseg):
                 for j in range(segs[c, s, 0], segs[c, s, 1]):
                     dx = xi - pos[j, 0]

@@ -1,7 +1,7 @@
 """Shepard density filter (zeroth-order density re-initialisation), as DualSPHysics.
 
 ``make_shepard(dim, kernel_kind, h, periodic_axis=None, period=None)`` returns jitted
-``shepard(pos, rho, mass, kind, cell_of, segs, rho_out)``: for FLUID a,
+``shepard(pos, rho, mass, kind, slot, segs, rho_out)``: for FLUID a,
 
     rho_a <- sum_b m_b W_ab / sum_b (m_b / rho_b) W_ab,   b = fluid neighbours of a, self included;
 
@@ -31,7 +31,7 @@ def make_shepard(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
     INV_PER = 1.0 / PER
 
     @numba.njit(cache=False, parallel=True)
-    def shepard(pos, rho, mass, kind, cell_of, segs, rho_out):
+    def shepard(pos, rho, mass, kind, slot, segs, rho_out):
         nseg = segs.shape[1]
         for i in prange(pos.shape[0]):
             if kind[i] != 0:
@@ -42,7 +42,7 @@ def make_shepard(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
             yi = pos[i, 1] if THREE else 0.0
             num = mass[i] * W0
             den = mass[i] / rho[i] * W0
-            c = cell_of[i]
+            c = slot[i]
             for s in range(nseg):
                 for j in range(segs[c, s, 0], segs[c, s, 1]):
                     if kind[j] != 0 or j == i:

@@ -1,0 +1,159 @@
+"""The transient driver: chooses the step, runs the explicit kernel between outputs and
+records displacements, stresses, energies and reactions at every output."""
+
+from __future__ import annotations
+
+import logging
+import math
+import time as _time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .assembly import Model, element_strains, internal_force
+from .beam import beam_stress_extremes
+from .explicit import LoadSet, advance, critical_step
+from .shell import principal_max
+
+log_ = logging.getLogger("tsunamicase.fem")
+
+
+@dataclass
+class TransientResult:
+    time: np.ndarray
+    displacement: np.ndarray        # (nt, nn_out, 3)
+    stress_top: np.ndarray          # (nt, ns, 3)
+    stress_bottom: np.ndarray       # (nt, ns, 3)
+    stress_max_principal: np.ndarray  # (nt, ns + nb)
+    kinetic: np.ndarray
+    strain: np.ndarray
+    work: np.ndarray
+    reaction: np.ndarray            # (nt, 3)
+    load_total: np.ndarray          # (nt, 3)
+    dt: float
+    n_steps: int
+    status: str
+    message: str = ""
+    steps_info: dict = field(default_factory=dict)
+    wall_time_s: float = 0.0
+
+
+def element_stresses(model: Model, u: np.ndarray):
+    """(top (ns, 3), bottom (ns, 3), max principal (ns + nb,)) for displacements u."""
+    ns, nb = len(model.Ks), len(model.Kb)
+    top = np.zeros((ns, 3))
+    bot = np.zeros((ns, 3))
+    smax = np.zeros(ns + nb)
+    if ns:
+        s = element_strains(model.Ss, model.dofs_s, u)
+        top, bot = s[:, :3], s[:, 3:]
+        smax[:ns] = np.maximum(principal_max(top[:, 0], top[:, 1], top[:, 2]),
+                               principal_max(bot[:, 0], bot[:, 1], bot[:, 2]))
+    if nb:
+        r = element_strains(model.Rb, model.dofs_b, u)
+        smax[ns:] = beam_stress_extremes(r, model.beam_E, model.beam_cy, model.beam_cz)[0]
+    return top, bot, smax
+
+
+def choose_step(model: Model, requested: float | None, alpha: float, beta: float, safety: float = 0.9,
+                guard: bool = True, power_iters: int = 300, log=None) -> tuple[float, dict]:
+    """The step to run: ``safety`` times the element-bound critical step, or the requested
+    one when smaller. A requested step above it is reduced with a warning; with
+    ``guard=False`` (tests only) the requested step is used as given."""
+    log = log or log_
+    info = critical_step(model, alpha, beta, power_iters)
+    stable = safety * min(info["dt_element"], info["dt_power"] if power_iters else math.inf)
+    info["dt_stable"] = stable
+    if power_iters and info["dt_power"] < info["dt_element"] * (1 - 1e-6):
+        log.warning("power iteration found a smaller critical step (%.3e s) than the element bound (%.3e s)",
+                    info["dt_power"], info["dt_element"])
+    if requested is None:
+        return stable, info
+    if requested > stable and guard:
+        log.warning("requested time step %.4g s exceeds the stable step %.4g s (critical %.4g s, safety %.2f): "
+                    "reduced to %.4g s", requested, stable, stable / safety, safety, stable)
+        return stable, info
+    return requested, info
+
+
+def run_transient(model: Model, load: LoadSet, duration: float, output_interval: float, *, dt: float | None = None,
+                  alpha: float = 0.0, beta: float = 0.0, safety: float = 0.9, guard: bool = True,
+                  power_iters: int = 300, output_nodes: np.ndarray | None = None, stresses: bool = True,
+                  progress=None, stop=None, log=None, blowup: float | None = None) -> TransientResult:
+    """Integrate from rest over ``duration`` [s], recording every ``output_interval`` [s]."""
+    log = log or log_
+    t_wall = _time.perf_counter()
+    step, info = choose_step(model, dt, alpha, beta, safety, guard, power_iters, log)
+    n_sub = max(1, math.ceil(output_interval / step - 1e-9))
+    step = output_interval / n_sub
+    n_out = max(1, math.ceil(duration / output_interval - 1e-9))
+    log.info("fem: %d elements, %d DOFs, dt = %.4g s (critical %.4g s by elements, %.4g s by power iteration), "
+             "%d steps", model.n_elements, model.ndof, step, info["dt_element"], info["dt_power"], n_sub * n_out)
+    nn = model.mesh.n_nodes
+    out_nodes = np.arange(nn) if output_nodes is None else np.asarray(output_nodes)
+    ns, nb = len(model.Ks), len(model.Kb)
+    ndof = model.ndof
+    minv = np.where(model.fixed, 0.0, 1.0 / model.mass)
+    u = np.zeros(ndof)
+    vh = np.zeros(ndof)
+    vh_prev = np.zeros(ndof)
+    fint = np.zeros(ndof)
+    fext = load.force(0.0, ndof)
+    vh[:] = 0.5 * step * minv * fext
+    vh_prev[:] = -vh
+    size = float(np.ptp(model.mesh.nodes, axis=0).max())
+    blowup = blowup if blowup is not None else 1e3 * max(size, 1.0)
+    nt = n_out + 1
+    rec = {
+        "time": np.zeros(nt), "u": np.zeros((nt, len(out_nodes), 3)), "top": np.zeros((nt, ns, 3)),
+        "bot": np.zeros((nt, ns, 3)), "smax": np.zeros((nt, ns + nb)), "ke": np.zeros(nt), "se": np.zeros(nt),
+        "w": np.zeros(nt), "r": np.zeros((nt, 3)), "f": np.zeros((nt, 3)),
+    }
+    fixed_idx = np.nonzero(model.fixed)[0]
+
+    def record(k, t, work):
+        rec["time"][k] = t
+        rec["u"][k] = u.reshape(nn, 6)[out_nodes, :3]
+        if stresses:
+            a, b, c = element_stresses(model, u)
+            rec["top"][k], rec["bot"][k], rec["smax"][k] = a, b, c
+        v = 0.5 * (vh + vh_prev)
+        rec["ke"][k] = 0.5 * float(np.sum(model.mass * v * v * (~model.fixed)))
+        fu = internal_force(model, u)
+        rec["se"][k] = 0.5 * float(u @ fu)
+        rec["w"][k] = work
+        react = np.zeros(ndof)
+        react[fixed_idx] = fu[fixed_idx] - fext[fixed_idx]
+        rec["r"][k] = react.reshape(nn, 6)[:, :3].sum(axis=0)
+        rec["f"][k] = fext.reshape(nn, 6)[:, :3].sum(axis=0)
+
+    t, work = 0.0, 0.0
+    record(0, 0.0, 0.0)
+    status, message, done = "completed", "", 0
+    for k in range(1, nt):
+        t_new, work = advance(n_sub, t, step, u, vh, vh_prev, fext, fint, work, model.Ks, model.dofs_s, model.Kb,
+                              model.dofs_b, minv, alpha, beta, load.times, load.values, load.gptr, load.gidx,
+                              load.gval)
+        t = k * output_interval
+        umax = float(np.abs(u).max()) if ndof else 0.0
+        if not np.isfinite(umax) or umax > blowup:
+            status = "diverged"
+            bad = int(np.argmax(~np.isfinite(u) | (np.abs(u) > blowup)))
+            message = (f"displacement {'non-finite' if not np.isfinite(umax) else f'{umax:.3g} m'} at node "
+                       f"{bad // 6} DOF {bad % 6} at t = {t:.6g} s (dt = {step:.4g} s)")
+            log.error("fem diverged: %s", message)
+            break
+        record(k, t, work)
+        done = k
+        if progress is not None:
+            progress(t, n_out * output_interval)
+        if stop is not None and stop():
+            status = "interrupted"
+            break
+    keep = done + 1
+    return TransientResult(
+        time=rec["time"][:keep], displacement=rec["u"][:keep], stress_top=rec["top"][:keep],
+        stress_bottom=rec["bot"][:keep], stress_max_principal=rec["smax"][:keep], kinetic=rec["ke"][:keep],
+        strain=rec["se"][:keep], work=rec["w"][:keep], reaction=rec["r"][:keep], load_total=rec["f"][:keep],
+        dt=step, n_steps=done * n_sub, status=status, message=message, steps_info=info,
+        wall_time_s=_time.perf_counter() - t_wall)

@@ -1,0 +1,243 @@
+"""The SPH run: set-up from the scene, the time loop, outputs, checkpoints, divergence guard.
+
+The numerics live in ``kernels/`` and ``integrator.py``; this module only wires them:
+particles from ``generation``, kernels built with only the terms the plan enabled,
+measurements from ``measure``, the dataset from ``output``.
+
+Output times are hit exactly with the symplectic integrator (the step before an
+output is shortened to land on it); with Verlet the first step past an output time is
+sampled. A non-finite position, velocity or density stops the run at once with
+``status=diverged``; so does a time step below ``dt_floor`` x the starting step. The
+full state is checkpointed at wall-clock intervals, on interruption and (the last good
+output's state) on divergence; ``--resume`` continues from it bit for bit.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import time
+from pathlib import Path
+
+import numba
+import numpy as np
+
+from tsunamicase.plugin_api import STATUS_COMPLETED, STATUS_DIVERGED, STATUS_INTERRUPTED
+from tsunamicase.schema import SPHOptions
+
+from .generation import TAG_PADDLE, boundary_layers, generate
+from .integrator import ParticleState, make_evaluator, make_integrator
+from .kernels.cells import CellGrid
+from .measure import Measurements
+from .output import build_dataset, write_vtk
+
+CHECKPOINT = "sph_state.npz"
+
+
+@numba.njit(cache=True)
+def first_nonfinite(pos, vel, rho):
+    """Index of the first particle with a non-finite position, velocity or density, else -1."""
+    n, d = pos.shape
+    for i in range(n):
+        if not math.isfinite(rho[i]):
+            return i
+        for k in range(d):
+            if not (math.isfinite(pos[i, k]) and math.isfinite(vel[i, k])):
+                return i
+    return -1
+
+
+class SPHRun:
+    def __init__(self, scene, effects: frozenset[str], options: dict, ctx):
+        self.scene, self.effects, self.ctx = scene, effects, ctx
+        self.opts = o = SPHOptions.model_validate(options or {})
+        dim, dp = scene.dim, scene.dp
+        if ctx.threads:
+            numba.set_num_threads(min(int(ctx.threads), numba.config.NUMBA_NUM_THREADS))
+        self.h = o.coef_h * math.sqrt(dim) * dp
+        self.hmax = max(scene.max_water_depth(), dp)
+        self.c0 = o.sound_speed or o.coef_sound * math.sqrt(scene.g * self.hmax)
+        layers = boundary_layers(self.h, dp, o.boundary_layers)
+        self.motion = None
+        paddle_x0 = None
+        if "flow.wave_paddle" in effects and scene.wave is not None:
+            from .paddle import make_motion
+
+            self.motion = make_motion(scene.wave, scene)
+            paddle_x0 = scene.wave.spec.x0
+        parts = generate(scene, self.h, layers, paddle=paddle_x0, hydrostatic_c0=self.c0)
+        self.info = parts.info
+        lo = scene.tank_lo - layers * dp
+        hi = scene.tank_hi + layers * dp
+        hi[-1] = scene.tank_hi[-1] + 0.5 * (scene.tank_hi[-1] - scene.tank_lo[-1])  # room for splashes
+        pax = scene.periodic_axis
+        period = None
+        if pax is not None:
+            lo[pax], hi[pax] = scene.tank_lo[pax], scene.tank_hi[pax]
+            period = float(scene.tank_hi[pax] - scene.tank_lo[pax])
+        self.grid = CellGrid(lo, hi, self.h, periodic_axis=pax, period=period)
+        diff = o.diffusion() if "flow.density_diffusion" in effects else None
+        alpha = o.viscosity.artificial if "flow.viscosity.artificial" in effects else None
+        sps = "flow.viscosity.laminar_sps" in effects
+        self.evaluator = make_evaluator(
+            self.grid, kernel=o.kernel, h=self.h, rho0=scene.rho0, c0=self.c0, gravity=scene.g, alpha=alpha,
+            sps=sps, nu=scene.nu, dp=dp, diffusion=diff.kind if diff else None, delta=diff.delta if diff else 0.0,
+            xsph=o.xsph, shepard=o.shepard_every > 0)
+        self.integrator = make_integrator(o.integrator, self.evaluator, h=self.h, c0=self.c0, rho0=scene.rho0,
+                                          cfl=o.cfl, move_boundary=self._move if self.motion else None,
+                                          shepard_every=o.shepard_every)
+        extra = {"id": np.arange(len(parts.pos)), "tag": parts.tag}
+        if self.motion is not None:
+            extra["x_rest"] = parts.pos[:, 0].copy()
+        self.state = ParticleState(parts.pos, np.zeros_like(parts.pos), parts.rho, parts.mass, parts.kind,
+                                   extra=extra)
+        offset = o.probe_offset if o.probe_offset is not None else self.h / dp
+        self.probe_offset = offset
+        self.measure = Measurements(scene, effects, self.grid, self.h, o.kernel, offset)
+        n_out = int(math.floor(scene.t_end / scene.output_interval + 1e-9))
+        self.times = np.arange(n_out + 1) * scene.output_interval
+        self.series: dict[str, list] = {}
+        self.k = 0  # next output index
+        self.wall_before = 0.0
+        self.snap_k = 0
+
+    # ------------------------------------------------------------------ hooks
+    def _move(self, t, state):
+        X, U = self.motion(t)
+        m = state.extra["tag"] == TAG_PADDLE
+        state.pos[m, 0] = state.extra["x_rest"][m] + X
+        state.vel[m, 0] = U
+
+    # ------------------------------------------------------------------ outputs
+    def _sample(self):
+        st = self.state
+        cells = self.evaluator.neighbours(st)
+        press = np.empty_like(st.rho)
+        self.evaluator.pressure_all(st.rho, press)
+        vals = self.measure(st, press, cells, self.scene.tank_lo, self.scene.tank_hi)
+        vals["dt"] = np.array(st.dt if st.dt is not None else np.nan)
+        vals["time"] = np.array(self.times[self.k])
+        for k, v in vals.items():
+            self.series.setdefault(k, []).append(v)
+        if self.scene.snapshot_interval and "output.snapshots" in self.effects:
+            if self.times[self.k] + 1e-12 >= self.snap_k * self.scene.snapshot_interval:
+                write_vtk(self.ctx.snapshot_dir / f"sph_{self.snap_k:05d}.vtk", st.pos,
+                          {"velocity": st.vel, "density": st.rho, "pressure": press, "kind": st.kind})
+                self.snap_k += 1
+        self.k += 1
+
+    def dataset(self, status: str, message: str = "", wall: float = 0.0):
+        st = self.state
+        attrs = {
+            "plugin": "sph", "status": status, "message": message, "n_particles": int(st.n),
+            "n_fluid": self.info["n_fluid"], "n_boundary": self.info["n_boundary"], "n_steps": int(st.step),
+            "particle_steps": int(self.evaluator.particle_evaluations), "wall_time_s": float(wall),
+            "h": self.h, "c0": self.c0, "kernel": self.opts.kernel, "integrator": self.opts.integrator,
+            "boundary_layers": self.info["layers"], "probe_offset_dp": self.probe_offset, "t_reached": float(st.t), "threads": numba.get_num_threads(),
+        }
+        return build_dataset(self.scene, self.series, attrs)
+
+    # ------------------------------------------------------------------ checkpoints
+    def _ckpt_path(self) -> Path:
+        return self.ctx.checkpoint_dir / CHECKPOINT
+
+    def save_checkpoint(self, state: ParticleState, k: int, series: dict, wall: float):
+        p = self._ckpt_path()
+        p.parent.mkdir(parents=True, exist_ok=True)
+        arrays = {"pos": state.pos, "vel": state.vel, "rho": state.rho, "mass": state.mass, "kind": state.kind,
+                  "clock": np.array([state.t, state.step, np.nan if state.dt is None else state.dt, k, wall,
+                                     self.evaluator.particle_evaluations, self.snap_k])}
+        arrays.update({f"extra__{n}": a for n, a in state.extra.items()})
+        arrays.update({f"series__{n}": np.asarray(v) for n, v in series.items()})
+        tmp = p.with_name(p.name + ".tmp.npz")
+        np.savez(tmp, **arrays)
+        os.replace(tmp, p)
+
+    def load_checkpoint(self) -> bool:
+        p = self._ckpt_path()
+        if not p.is_file():
+            return False
+        z = np.load(p)
+        t, step, dt, k, wall, pe, snap_k = z["clock"]
+        extra = {n[7:]: z[n] for n in z.files if n.startswith("extra__")}
+        self.state = ParticleState(z["pos"], z["vel"], z["rho"], z["mass"], z["kind"], float(t), int(step),
+                                   None if math.isnan(dt) else float(dt), extra)
+        self.series = {n[8:]: list(z[n]) for n in z.files if n.startswith("series__")}
+        self.k, self.wall_before, self.snap_k = int(k), float(wall), int(snap_k)
+        self.evaluator.particle_evaluations = int(pe)
+        return True
+
+    # ------------------------------------------------------------------ time loop
+    def run(self):
+        ctx, scene = self.ctx, self.scene
+        log = ctx.log
+        resumed = ctx.resume and self.load_checkpoint()
+        log.info("sph: %d particles (%d fluid, %d boundary, %d layers), dp = %g m, h = %.4g m, c0 = %.4g m/s%s",
+                 self.state.n, self.info["n_fluid"], self.info["n_boundary"], self.info["layers"], scene.dp, self.h,
+                 self.c0, f", resumed at t = {self.state.t:.6g} s" if resumed else "")
+        if not resumed:
+            self._sample()
+        t0 = time.perf_counter()
+        last_ckpt = t0
+        good = (self.state.copy(), self.k, {k: list(v) for k, v in self.series.items()})
+        dt_start = None
+        symplectic = self.opts.integrator == "symplectic"
+        status, message = STATUS_COMPLETED, ""
+        n_times = len(self.times)
+        while self.k < n_times:
+            st = self.state
+            t_next = self.times[self.k]
+            if symplectic and st.dt is not None:
+                remaining = t_next - st.t
+                if remaining <= 1e-9 * st.dt:
+                    self._after_output(None)
+                    continue
+                if remaining < st.dt:
+                    st.dt = remaining
+            self.integrator.step(st)
+            bad = first_nonfinite(st.pos, st.vel, st.rho)
+            if bad >= 0:
+                status = STATUS_DIVERGED
+                message = self._describe(bad, st)
+                break
+            dtf, dtcv = self.integrator.last_dt_parts
+            dt_nat = self.opts.cfl * min(dtf, dtcv)
+            if dt_start is None:
+                dt_start = dt_nat
+            elif dt_nat < self.opts.dt_floor * dt_start:
+                status = STATUS_DIVERGED
+                message = (f"time step fell to {dt_nat:.3g} s, under {self.opts.dt_floor:g} of the starting "
+                           f"{dt_start:.3g} s, at t = {st.t:.6g} s (step {st.step})")
+                break
+            if st.t >= t_next - 1e-9 * (st.dt or 1.0):
+                self._sample()
+                good = (st.copy(), self.k, {k: list(v) for k, v in self.series.items()})
+                ctx.progress(st.t, scene.t_end, f"t = {st.t:.4g} s")
+                now = time.perf_counter()
+                if ctx.stop_requested():
+                    status, message = STATUS_INTERRUPTED, f"interrupted at t = {st.t:.6g} s"
+                    break
+                if now - last_ckpt > scene.checkpoint_wall_interval:
+                    wall = self.wall_before + now - t0
+                    self.save_checkpoint(st, self.k, self.series, wall)
+                    ctx.flush(self.dataset("interrupted", "partial results (run in progress)", wall))
+                    last_ckpt = now
+        wall = self.wall_before + time.perf_counter() - t0
+        if status == STATUS_DIVERGED:
+            log.error("sph diverged: %s", message)
+            gstate, gk, gseries = good
+            self.save_checkpoint(gstate, gk, gseries, wall)
+            self.series = gseries
+        elif status == STATUS_INTERRUPTED:
+            self.save_checkpoint(self.state, self.k, self.series, wall)
+        return self.dataset(status, message, wall)
+
+    def _after_output(self, _):
+        self._sample()
+
+    def _describe(self, i, st) -> str:
+        what = "density" if not math.isfinite(st.rho[i]) else (
+            "position" if not np.all(np.isfinite(st.pos[i])) else "velocity")
+        kind = "fluid" if st.kind[i] == 0 else "boundary"
+        return (f"non-finite {what} of {kind} particle {int(st.extra['id'][i])} at t = {st.t:.6g} s "
+                f"(step {st.step}); last finite data kept up to t = {self.times[max(self.k - 1, 0)]:.6g} s")

@@ -1,0 +1,101 @@
+"""What the SPH run measures at each output: probes, gauges, front, diagnostics.
+
+Only the measurements the plan enabled are built (no interpolator without probes).
+
+Where a wall probe sits: the scene gives each face probe its point ON the face and the
+face's normal into the fluid. With DBC the boundary particles' own pressure is an
+artefact of the wall model, and the fluid keeps a gap of about dp to 1.5 dp from the
+wall, so a point on the face would see a kernel support that is mostly empty (its
+Shepard sum is below the wet threshold and it reads "dry" in full water). The probe
+therefore samples ``probe_offset`` dp into the fluid along the normal, by default one
+smoothing length h (1.41 dp in 2-D, 1.73 dp in 3-D): there most of the support is fluid
+and the Shepard-normalised value is not dominated by the wall-adjacent layer. Values
+come from fluid particles only, as DualSPHysics' MeasureTool. A probe with no face (an
+interior point) samples where it is. The hydrostatic verification measures the offset's
+effect: the reading equals rho g (H - z_sample) within its tolerance.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .kernels.interpolate import make_interpolator
+
+KC_LIMIT = 0.5  # DualSPHysics' KClimit: a point with a kernel sum below this is dry (p = 0)
+SURFACE_THRESHOLD = 0.5  # kernel sum defining the free surface along a gauge line
+
+
+class Measurements:
+    def __init__(self, scene, effects, grid, h, kernel_kind, probe_offset):
+        self.scene = scene
+        self.grid = grid
+        self.dim = scene.dim
+        want_p = bool({"probe.pressure", "load.surface_pressure", "load.surface_force"} & effects)
+        self.n_probe = len(scene.probes.names) if want_p else 0
+        self.n_vprobe = len(scene.vprobe_names) if "probe.velocity" in effects else 0
+        self.n_gauge = len(scene.gauges.names) if "probe.elevation" in effects else 0
+        self.front = "probe.front" in effects and scene.front_axis is not None
+        self.want_force = "load.surface_force" in effects and bool(scene.surfaces)
+        self.sample = self.elev = None
+        if self.n_probe or self.n_vprobe or self.n_gauge:
+            self.sample, _, self.elev = make_interpolator(scene.dim, kernel_kind, h, grid.periodic_axis, grid.period)
+        pr = scene.probes
+        self.points = (pr.position + probe_offset * scene.dp * pr.normal) if self.n_probe else np.zeros((0, self.dim))
+        self.front_sign = 1.0
+        if self.front:
+            ax = scene.front_axis
+            cen = np.mean([0.5 * (lo[ax] + hi[ax]) for lo, hi in scene.water_blocks]) if scene.water_blocks else \
+                scene.tank_lo[ax]
+            self.front_sign = 1.0 if cen - scene.tank_lo[ax] <= scene.tank_hi[ax] - cen else -1.0
+        if self.n_gauge:
+            g = scene.gauges
+            self.g_z0 = np.ascontiguousarray(g.bed, float)
+            self.g_z1 = np.full(self.n_gauge, float(scene.tank_hi[-1]))
+            self.g_pos = np.ascontiguousarray(g.position, float)
+        self.surface_names = list(scene.surfaces) if self.want_force else []
+
+    def __call__(self, state, press, cells, tank_lo, tank_hi) -> dict[str, np.ndarray]:
+        out: dict[str, np.ndarray] = {}
+        g = self.grid
+        if self.n_probe:
+            p = np.zeros(self.n_probe)
+            v = np.zeros((self.n_probe, self.dim))
+            ks = np.zeros(self.n_probe)
+            self.sample(self.points, state.pos, state.vel, state.rho, press, state.mass, state.kind, cells.segs,
+                        g.lo, g.inv_cell, g.ncell, KC_LIMIT, p, v, ks)
+            out["pressure"] = p
+            if self.want_force:
+                w = self.scene.probes.weight
+                out["force"] = np.array([np.dot(p[idx], w[idx]) for idx in self.scene.surfaces.values()])
+        if self.n_vprobe:
+            pts = np.ascontiguousarray(self.scene.vprobe_position, float)
+            p = np.zeros(self.n_vprobe)
+            v = np.zeros((self.n_vprobe, self.dim))
+            ks = np.zeros(self.n_vprobe)
+            self.sample(pts, state.pos, state.vel, state.rho, press, state.mass, state.kind, cells.segs,
+                        g.lo, g.inv_cell, g.ncell, KC_LIMIT, p, v, ks)
+            out["velocity"] = v
+        if self.n_gauge:
+            z = np.zeros(self.n_gauge)
+            self.elev(self.g_pos, self.g_z0, self.g_z1, 0.5 * self.scene.dp, state.pos, state.rho, state.mass,
+                      state.kind, cells.segs, g.lo, g.inv_cell, g.ncell, SURFACE_THRESHOLD, z)
+            out["elevation"] = z - self.scene.gauges.still_level
+        fl = state.kind == 0
+        pos, vel, m = state.pos[fl], state.vel[fl], state.mass[fl]
+        if self.front:
+            ax = self.scene.front_axis
+            near_bed = pos[:, -1] - self.scene.bed_z(pos[:, 0]) < 2.0 * self.scene.dp
+            xs = pos[near_bed, ax] * self.front_sign
+            out["front_position"] = np.array(self.front_sign * xs.max() if xs.size else np.nan)
+        outside = np.zeros(len(pos), bool)
+        for d in range(self.dim):
+            if d == g.periodic_axis:
+                continue
+            outside |= (pos[:, d] < tank_lo[d]) | (pos[:, d] > tank_hi[d])
+        out["mass"] = np.array(m[~outside].sum())
+        out["kinetic_energy"] = np.array(0.5 * (m * (vel ** 2).sum(1)).sum())
+        out["potential_energy"] = np.array((m * self.scene.g * pos[:, -1]).sum())
+        out["density_deviation_max"] = np.array(np.abs(state.rho[fl] / self.scene.rho0 - 1.0).max()
+                                                if fl.any() else 0.0)
+        out["n_outside"] = np.array(int(outside.sum()))
+        return out

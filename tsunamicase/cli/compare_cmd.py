@@ -1,0 +1,75 @@
+"""``compare``: metrics table and overlay figures across runs, experiments and design codes."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+
+def compare(
+    dirs: list[Path] = typer.Argument(..., help="run directories (each holding <plugin>.nc files)"),
+    reference: Optional[Path] = typer.Option(None, "--reference", help="CSV: a time column, then one column "
+                                             "per probe (header names); it becomes the first series"),
+    scale_time: float = typer.Option(1.0, "--scale-time", help="seconds per unit of the reference's time column "
+                                     "(Buchner: sqrt(H/g) = 0.24731)"),
+    scale_value: float = typer.Option(1.0, "--scale-value", help="units per unit of the reference's values "
+                                      "(Buchner: rho g H = 5886 Pa)"),
+    ref_probe: Optional[str] = typer.Option(None, "--ref-probe", help="probe the reference's single data "
+                                            "column is compared with (default: match column names)"),
+    ref_kind: str = typer.Option("pressure", "--ref-kind", help="pressure, force or elevation"),
+    probe: Optional[list[str]] = typer.Option(None, "--probe", help="compare only these probes/surfaces/gauges; "
+                                              "repeatable"),
+    cutoff: float = typer.Option(20.0, "--cutoff", help="low-pass cutoff for the filtered peak [Hz]; 0: none"),
+    threshold: float = typer.Option(0.1, "--threshold", help="arrival threshold as a fraction of the first "
+                                    "series' filtered peak"),
+    impulse_window: float = typer.Option(0.5, "--impulse-window", help="impulse over [arrival, arrival + this] [s]"),
+    rms_window: Optional[str] = typer.Option(None, "--rms-window", help="RMS window 'a,b' in s (default: the "
+                                             "common time span)"),
+    no_figures: bool = typer.Option(False, "--no-figures", help="skip the PNG figures"),
+) -> None:
+    """For each common probe: arrival, peak, filtered peak, impulse and RMS difference; a table on stdout,
+    compare.csv and compare.md in the first run directory, overlay figures in its figures/."""
+    from ..compare import Settings, compare as run_compare, read_reference, table_text, write_outputs
+
+    for d in dirs:
+        if not Path(d).is_dir():
+            typer.echo(f"{d}: not a run directory", err=True)
+            raise typer.Exit(2)
+    if ref_kind not in ("pressure", "force", "elevation"):
+        typer.echo(f"--ref-kind: expected pressure, force or elevation, got {ref_kind!r}", err=True)
+        raise typer.Exit(2)
+    window = None
+    if rms_window:
+        try:
+            a, b = (float(x) for x in rms_window.split(","))
+            window = (a, b)
+        except ValueError:
+            typer.echo(f"--rms-window: expected 'a,b' in seconds, got {rms_window!r}", err=True)
+            raise typer.Exit(2)
+    ref = None
+    if reference is not None:
+        if not reference.is_file():
+            typer.echo(f"--reference: no file {reference}", err=True)
+            raise typer.Exit(2)
+        try:
+            ref = read_reference(reference, scale_time=scale_time, scale_value=scale_value, ref_probe=ref_probe,
+                                 kind=ref_kind)
+        except (ValueError, IndexError) as exc:
+            typer.echo(f"--reference: cannot read {reference}: {exc}", err=True)
+            raise typer.Exit(2)
+    st = Settings(cutoff_hz=cutoff if cutoff > 0 else None, threshold=threshold, impulse_window_s=impulse_window,
+                  rms_window=window)
+    cmp = run_compare(list(dirs), ref, list(probe) if probe else None, st)
+    if not cmp.rows:
+        typer.echo("no common probes, surfaces or gauges to compare", err=True)
+        raise typer.Exit(1)
+    typer.echo(table_text(cmp))
+    written = write_outputs(cmp, dirs[0], figures=not no_figures)
+    typer.echo(f"wrote {', '.join(str(p) for p in written[:2])}"
+               + (f" and {len(written) - 2} figures in {dirs[0] / 'figures'}" if len(written) > 2 else ""))
+
+
+def register(app: typer.Typer) -> None:
+    app.command()(compare)

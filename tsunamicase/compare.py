@@ -1,0 +1,401 @@
+"""Metrics between runs, experiments and design codes.
+
+For every probe common to the compared series (``pressure`` per probe, ``force`` per
+surface, ``elevation`` per gauge) and for every run:
+
+* **arrival** -- the first time the low-pass filtered series reaches the threshold
+  ``threshold * (filtered peak of the first series)``: one absolute level for all
+  runs, stated in the table (default 10 %);
+* **peak** -- the largest raw value over the record, and its time;
+* **filtered peak** -- the largest value after a 4th-order zero-phase Butterworth
+  low-pass filter (``scipy.signal.butter`` + ``filtfilt``, i.e. 8th order in
+  amplitude) at ``cutoff`` Hz, on the series resampled to a uniform step; raw impact
+  peaks do not converge with resolution, filtered peaks and impulses do;
+* **impulse** -- the integral of the raw series over the first impact, the window
+  ``[arrival, arrival + impulse_window]`` (default 0.5 s), trapezoidal;
+* **RMS difference** -- root mean square of ``series - first series`` over a window
+  (default: the span common to both), the first series interpolated linearly onto
+  the run's times.
+
+The first series is the reference file when one is given, else the first run.
+A reference file is a CSV with a time column and one column per probe; dimensionless
+data are scaled with ``scale_time`` (seconds per unit) and ``scale_value`` (value
+units per unit); a single data column can be assigned to a probe (``ref_probe``).
+For Buchner's (2002) P1 (t sqrt(g/H), p/(rho g H), H = 0.6 m):
+``--scale-time 0.24731 --scale-value 5886 --ref-probe P1``.
+
+:func:`design_code_rows` adds the design-code values of ``design_codes.nc`` (written by
+the design-code plugin) when the first run directory has one.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+KINDS = {"pressure": "probe", "force": "surface", "elevation": "gauge"}
+DEFAULT_CUTOFF_HZ = 20.0
+DEFAULT_THRESHOLD = 0.1
+DEFAULT_IMPULSE_WINDOW_S = 0.5
+
+
+@dataclass
+class Series:
+    run: str
+    kind: str
+    name: str
+    t: np.ndarray
+    v: np.ndarray
+    units: str = ""
+
+    def valid(self) -> "Series":
+        m = np.isfinite(self.t) & np.isfinite(self.v)
+        o = np.argsort(self.t[m], kind="stable")
+        return Series(self.run, self.kind, self.name, self.t[m][o], self.v[m][o], self.units)
+
+
+@dataclass
+class Settings:
+    cutoff_hz: float | None = DEFAULT_CUTOFF_HZ
+    threshold: float = DEFAULT_THRESHOLD
+    impulse_window_s: float = DEFAULT_IMPULSE_WINDOW_S
+    rms_window: tuple[float, float] | None = None
+    order: int = 4
+
+
+@dataclass
+class Row:
+    kind: str
+    name: str
+    run: str
+    units: str
+    arrival_s: float
+    threshold: float
+    peak: float
+    t_peak_s: float
+    peak_filtered: float
+    impulse: float
+    rms_diff: float
+    filtered: bool
+
+    def as_dict(self) -> dict:
+        return {k: getattr(self, k) for k in self.__dataclass_fields__}
+
+
+@dataclass
+class Comparison:
+    settings: Settings
+    rows: list[Row] = field(default_factory=list)
+    series: dict[tuple[str, str], list[Series]] = field(default_factory=dict)
+    design_rows: list[dict] = field(default_factory=list)
+
+
+# ------------------------------------------------------------------ metrics on one series
+def uniform(t: np.ndarray, v: np.ndarray, dt: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """The series linearly resampled to a uniform step (the median step unless given)."""
+    t, v = np.asarray(t, float), np.asarray(v, float)
+    if len(t) < 2:
+        return t, v
+    dt = dt or float(np.median(np.diff(t)))
+    if dt <= 0:
+        dt = (t[-1] - t[0]) / max(len(t) - 1, 1)
+    n = int(np.floor((t[-1] - t[0]) / dt + 1e-9)) + 1
+    tu = t[0] + dt * np.arange(n)
+    return tu, np.interp(tu, t, v)
+
+
+def lowpass(t: np.ndarray, v: np.ndarray, cutoff_hz: float | None, order: int = 4
+            ) -> tuple[np.ndarray, np.ndarray, bool]:
+    """Zero-phase Butterworth low-pass (filtfilt) on the uniformly resampled series.
+
+    Returns (t, filtered v, whether it was filtered): a series too short or sampled
+    too coarsely for the cutoff (Nyquist <= cutoff) is returned resampled, unfiltered.
+    """
+    from scipy.signal import butter, filtfilt
+
+    tu, vu = uniform(t, v)
+    if cutoff_hz is None or len(tu) < 3:
+        return tu, vu, False
+    fs = 1.0 / (tu[1] - tu[0])
+    wn = cutoff_hz / (0.5 * fs)
+    if wn >= 1.0:
+        return tu, vu, False
+    b, a = butter(order, wn)
+    padlen = 3 * max(len(a), len(b))
+    if len(vu) <= padlen:
+        return tu, vu, False
+    return tu, filtfilt(b, a, vu), True
+
+
+def first_crossing(t: np.ndarray, v: np.ndarray, level: float) -> float:
+    """First time v reaches level (linear between samples); nan if never."""
+    above = np.nonzero(v >= level)[0]
+    if len(above) == 0:
+        return math.nan
+    k = int(above[0])
+    if k == 0:
+        return float(t[0])
+    v0, v1 = v[k - 1], v[k]
+    f = (level - v0) / (v1 - v0) if v1 != v0 else 0.0
+    return float(t[k - 1] + f * (t[k] - t[k - 1]))
+
+
+def integrate(t: np.ndarray, v: np.ndarray, a: float, b: float) -> float:
+    """Trapezoidal integral of the piecewise-linear series over [a, b] (clipped to the record)."""
+    if not (np.isfinite(a) and np.isfinite(b)) or len(t) < 2:
+        return math.nan
+    a, b = max(a, t[0]), min(b, t[-1])
+    if b <= a:
+        return 0.0
+    inner = (t > a) & (t < b)
+    tt = np.concatenate([[a], t[inner], [b]])
+    vv = np.concatenate([[np.interp(a, t, v)], v[inner], [np.interp(b, t, v)]])
+    return float(np.trapezoid(vv, tt))
+
+
+def rms_difference(t: np.ndarray, v: np.ndarray, t_ref: np.ndarray, v_ref: np.ndarray,
+                   window: tuple[float, float] | None = None) -> float:
+    a = max(t[0], t_ref[0])
+    b = min(t[-1], t_ref[-1])
+    if window is not None:
+        a, b = max(a, window[0]), min(b, window[1])
+    m = (t >= a) & (t <= b)
+    if b <= a or m.sum() == 0:
+        return math.nan
+    d = v[m] - np.interp(t[m], t_ref, v_ref)
+    return float(np.sqrt(np.mean(d * d)))
+
+
+def series_metrics(s: Series, level: float, st: Settings) -> dict:
+    s = s.valid()
+    tf, vf, filtered = lowpass(s.t, s.v, st.cutoff_hz, st.order)
+    arrival = first_crossing(tf, vf, level)
+    k = int(np.argmax(s.v)) if len(s.v) else 0
+    return {"arrival_s": arrival, "peak": float(s.v[k]) if len(s.v) else math.nan,
+            "t_peak_s": float(s.t[k]) if len(s.t) else math.nan,
+            "peak_filtered": float(vf.max()) if len(vf) else math.nan,
+            "impulse": integrate(s.t, s.v, arrival, arrival + st.impulse_window_s), "filtered": filtered}
+
+
+# ------------------------------------------------------------------ loading
+def run_datasets(run_dir: Path) -> dict[str, "object"]:
+    """The plugin results of a run directory (every *.nc but design_codes.nc), by plugin."""
+    from .results import read_dataset
+
+    out = {}
+    for p in sorted(Path(run_dir).glob("*.nc")):
+        if p.stem == "design_codes":
+            continue
+        out[p.stem] = read_dataset(p)
+    return out
+
+
+def dataset_series(ds, run: str) -> list[Series]:
+    out = []
+    for kind, dim in KINDS.items():
+        if kind not in ds.data_vars or dim not in ds[kind].dims:
+            continue
+        t = ds["time"].values.astype(float)
+        units = ds[kind].attrs.get("units", "")
+        for name in ds[dim].values:
+            v = ds[kind].sel({dim: name}).values.astype(float)
+            out.append(Series(run, kind, str(name), t, v, units))
+    return out
+
+
+def read_reference(path: Path, *, scale_time: float = 1.0, scale_value: float = 1.0, ref_probe: str | None = None,
+                   kind: str = "pressure", label: str | None = None, units: str = "") -> list[Series]:
+    """Series from a CSV: first column time, then one column per probe (header names)."""
+    with open(path, newline="") as fh:
+        rows = [r for r in csv.reader(fh) if r and not r[0].lstrip().startswith("#")]
+    header, body = rows[0], rows[1:]
+    data = np.array([[float(x) for x in r[:len(header)]] for r in body if len(r) >= len(header)])
+    t = data[:, 0] * scale_time
+    cols = header[1:]
+    if ref_probe is not None and len(cols) != 1:
+        raise ValueError(f"--ref-probe needs a reference with one data column, {path} has {cols}")
+    label = label or f"reference:{Path(path).name}"
+    out = []
+    for j, c in enumerate(cols, start=1):
+        name = ref_probe if ref_probe is not None else c.strip()
+        out.append(Series(label, kind, name, t, data[:, j] * scale_value, units))
+    return out
+
+
+def design_code_rows(run_dir: Path) -> list[dict]:
+    """Rows for the design-code values in ``run_dir/design_codes.nc`` (none if absent).
+
+    Every variable without a time dimension becomes a row: code (the variable name),
+    value(s), units, long_name; a variable over one other dimension (e.g. per code or
+    per face) gives one row per entry, named ``var[label]``.
+    """
+    path = Path(run_dir) / "design_codes.nc"
+    if not path.is_file():
+        return []
+    from .results import read_dataset
+
+    ds = read_dataset(path)
+    rows = []
+    for name, var in ds.data_vars.items():
+        if "time" in var.dims or var.dtype.kind not in "fiu":
+            continue
+        units = var.attrs.get("units", "")
+        long = var.attrs.get("long_name", "")
+        if var.ndim == 0:
+            rows.append({"code": name, "value": float(var.values), "units": units, "long_name": long})
+        elif var.ndim == 1:
+            dim = var.dims[0]
+            labels = ds[dim].values if dim in ds.coords else range(var.shape[0])
+            for lab, val in zip(labels, var.values):
+                rows.append({"code": f"{name}[{lab}]", "value": float(val), "units": units, "long_name": long})
+    return rows
+
+
+# ------------------------------------------------------------------ the comparison
+def compare(run_dirs: list[Path], reference: list[Series] | None = None, probes: list[str] | None = None,
+            settings: Settings | None = None) -> Comparison:
+    st = settings or Settings()
+    labelled: list[Series] = list(reference or [])
+    many = len(run_dirs) > 1
+    for rd in run_dirs:
+        for plugin, ds in run_datasets(rd).items():
+            label = f"{Path(rd).name}:{plugin}" if many else plugin
+            labelled += dataset_series(ds, label)
+    groups: dict[tuple[str, str], list[Series]] = {}
+    for s in labelled:
+        if probes and s.name not in probes:
+            continue
+        groups.setdefault((s.kind, s.name), []).append(s)
+    runs = {s.run for s in labelled}
+    common = {k: v for k, v in groups.items() if len({s.run for s in v}) > 1 or len(runs) == 1}
+    cmp = Comparison(st, series=common)
+    for (kind, name), ss in common.items():
+        units = next((s.units for s in ss if s.units), "")
+        for s in ss:
+            s.units = s.units or units
+        ref = ss[0].valid()
+        _, rf, _ = lowpass(ref.t, ref.v, st.cutoff_hz, st.order)
+        level = st.threshold * float(rf.max()) if len(rf) else math.nan
+        for s in ss:
+            m = series_metrics(s, level, st)
+            sv = s.valid()
+            rms = math.nan if s is ss[0] else rms_difference(sv.t, sv.v, ref.t, ref.v, st.rms_window)
+            cmp.rows.append(Row(kind, name, s.run, s.units, m["arrival_s"], level, m["peak"], m["t_peak_s"],
+                                m["peak_filtered"], m["impulse"], rms, m["filtered"]))
+    if run_dirs:
+        cmp.design_rows = design_code_rows(run_dirs[0])
+    return cmp
+
+
+# ------------------------------------------------------------------ output
+COLUMNS = [("kind", "kind"), ("name", "probe"), ("run", "run"), ("arrival_s", "arrival [s]"),
+           ("peak", "peak"), ("t_peak_s", "t peak [s]"), ("peak_filtered", "filtered peak"),
+           ("impulse", "impulse"), ("rms_diff", "RMS diff"), ("units", "units")]
+
+
+def _fmt(v) -> str:
+    if isinstance(v, float):
+        return "-" if not math.isfinite(v) else f"{v:.4g}"
+    return str(v)
+
+
+def settings_text(st: Settings) -> list[str]:
+    filt = (f"4th-order zero-phase Butterworth low-pass (filtfilt) at {st.cutoff_hz:g} Hz"
+            if st.cutoff_hz else "no low-pass filter")
+    rms = (f"[{st.rms_window[0]:g}, {st.rms_window[1]:g}] s" if st.rms_window
+           else "the time span common to the run and the first series")
+    return [f"arrival: first time the filtered series reaches {st.threshold:g} x the first series' filtered peak "
+            "(the 'threshold' column, in the variable's units)",
+            f"filtered peak: {filt}; series resampled to their median step first",
+            f"impulse: integral of the raw series over [arrival, arrival + {st.impulse_window_s:g} s] "
+            "(units x s)",
+            f"RMS diff: against the first series of each probe, over {rms}"]
+
+
+def table_markdown(cmp: Comparison) -> str:
+    lines = ["# Comparison", ""] + [f"- {s}" for s in settings_text(cmp.settings)] + [""]
+    lines.append("| " + " | ".join(h for _, h in COLUMNS) + " |")
+    lines.append("|" + "---|" * len(COLUMNS))
+    for r in cmp.rows:
+        d = r.as_dict()
+        lines.append("| " + " | ".join(_fmt(d[k]) for k, _ in COLUMNS) + " |")
+    if cmp.design_rows:
+        lines += ["", "## Design codes (design_codes.nc)", "", "| code | value | units | description |",
+                  "|---|---|---|---|"]
+        for d in cmp.design_rows:
+            lines.append(f"| {d['code']} | {_fmt(d['value'])} | {d['units']} | {d['long_name']} |")
+    return "\n".join(lines) + "\n"
+
+
+def table_text(cmp: Comparison) -> str:
+    heads = [h for _, h in COLUMNS]
+    body = [[_fmt(r.as_dict()[k]) for k, _ in COLUMNS] for r in cmp.rows]
+    w = [max(len(h), *(len(b[i]) for b in body)) if body else len(h) for i, h in enumerate(heads)]
+    out = ["  ".join(h.ljust(w[i]) for i, h in enumerate(heads))]
+    out += ["  ".join(c.ljust(w[i]) for i, c in enumerate(b)) for b in body]
+    if cmp.design_rows:
+        out += ["", "design codes (design_codes.nc):"]
+        out += [f"  {d['code']}: {_fmt(d['value'])} {d['units']}" for d in cmp.design_rows]
+    out += [""] + [f"* {s}" for s in settings_text(cmp.settings)]
+    return "\n".join(out)
+
+
+def write_csv(cmp: Comparison, path: Path) -> None:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    keys = [k for k in Row.__dataclass_fields__]
+    with open(path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(keys)
+        for r in cmp.rows:
+            d = r.as_dict()
+            w.writerow([d[k] for k in keys])
+        for d in cmp.design_rows:
+            w.writerow(["design_code", d["code"], "design_codes.nc", d["units"]] + [""] * 2 + [d["value"]]
+                       + [""] * (len(keys) - 7))
+
+
+def plot(cmp: Comparison, fig_dir: Path) -> list[Path]:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig_dir = Path(fig_dir)
+    fig_dir.mkdir(parents=True, exist_ok=True)
+    out = []
+    st = cmp.settings
+    for (kind, name), ss in cmp.series.items():
+        fig, ax = plt.subplots(figsize=(8, 4.5))
+        for i, s in enumerate(ss):
+            s = s.valid()
+            c = f"C{i}"
+            ax.plot(s.t, s.v, color=c, lw=0.6, alpha=0.5, label=f"{s.run} (raw)")
+            tf, vf, filt = lowpass(s.t, s.v, st.cutoff_hz, st.order)
+            if filt:
+                ax.plot(tf, vf, color=c, lw=1.6, label=f"{s.run} ({st.cutoff_hz:g} Hz low-pass)")
+        ax.set_xlabel("time [s]")
+        ax.set_ylabel(f"{kind} [{ss[0].units}]" if ss[0].units else kind)
+        ax.set_title(f"{kind} at {name}")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        p = fig_dir / f"compare_{kind}_{name}.png".replace("/", "_")
+        fig.savefig(p, dpi=110)
+        plt.close(fig)
+        out.append(p)
+    return out
+
+
+def write_outputs(cmp: Comparison, run_dir: Path, figures: bool = True) -> list[Path]:
+    run_dir = Path(run_dir)
+    written = [run_dir / "compare.csv", run_dir / "compare.md"]
+    write_csv(cmp, written[0])
+    written[1].write_text(table_markdown(cmp))
+    if figures:
+        written += plot(cmp, run_dir / "figures")
+    return written
