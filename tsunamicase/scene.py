@@ -299,6 +299,22 @@ def _resolve(case, problems, warns) -> Scene:
         if st.response is not None and st.response.needs_fluid():
             for face in st.response.loaded_faces():
                 add_panel(st.name, face, None, f"structures.{i}.response.faces")
+    dc = s.requests.design_codes_request()
+    if dc is not None:
+        key = "requests.design_codes"
+        target = dc.structure or next((st.name for st in s.structures if st.kind is not None), None)
+        if target is None:
+            problems.append((key, "design codes need a structure in the flow to compare with"))
+        else:
+            add_panel(target, dc.face, None, key)  # the simulated force the codes are set beside
+        if not s.requests.elevation:
+            problems.append((key, "design codes need an elevation gauge upstream of the face (requests.elevation)"))
+        if not s.requests.velocity:
+            problems.append((key, "design codes need a velocity probe upstream of the face (requests.velocity)"))
+        if dc.gauge is not None and dc.gauge not in [g.name for g in s.requests.elevation]:
+            problems.append((key + ".gauge", f"no elevation gauge named '{dc.gauge}'"))
+        if dc.velocity_probe is not None and dc.velocity_probe not in [v.name for v in s.requests.velocity]:
+            problems.append((key + ".velocity_probe", f"no velocity probe named '{dc.velocity_probe}'"))
     if pos:
         probes.position, probes.normal, probes.weight = np.array(pos), np.array(nrm), np.array(wts)
     dup = {n for n in probes.names if probes.names.count(n) > 1}

@@ -259,11 +259,15 @@ class SPHOptions(Strict):
         default_factory=DensityDiffusion, description="density diffusion: a delta (Fourtakas), an object, or null")
     shepard_every: int = Field(0, ge=0, description="Shepard density filter every N steps (0: off) [steps]")
     xsph: float | None = Field(None, ge=0, le=1, description="XSPH epsilon [1]; null: off")
-    boundary: Literal["dbc"] = Field("dbc", description="boundary condition: dynamic boundary particles")
+    boundary: Literal["dbc", "mdbc"] = Field("dbc", description="boundary particles: 'dbc' (density by continuity, "
+                                             "DualSPHysics' classic DBC) or 'mdbc' (density from a ghost node "
+                                             "mirrored into the fluid, English et al. 2021)")
     boundary_layers: int | None = Field(None, ge=1, description="boundary particle layers (default: enough for "
                                         "the kernel support)")
     probe_offset: float | None = Field(None, ge=0, description="wall probes sample this many dp into the fluid "
                                        "along the face normal [dp] (default: one smoothing length h)")
+    probe_wet_threshold: float = Field(0.5, gt=0, le=1, description="kernel sum below which a probe reads dry "
+                                       "(DualSPHysics' KClimit) [1]")
     dt_floor: PositiveFloat = Field(1e-4, description="stop as diverged when dt < dt_floor * starting dt [1]")
 
     def diffusion(self) -> DensityDiffusion | None:

@@ -168,7 +168,7 @@ def _masses(model: Model, rot_scale: float):
                                 arr(lambda x: x.A), arr(lambda x: x.Iy), arr(lambda x: x.Iz), rot_scale)
     else:
         me_b = np.zeros((0, 12))
-    M = np.bincount(model.dofs_s.ravel(), weights=me_s.ravel(), minlength=model.ndof)
+    M = np.bincount(model.dofs_s.ravel(), weights=me_s.ravel(), minlength=model.ndof).astype(float)
     if nb:
         M += np.bincount(model.dofs_b.ravel(), weights=me_b.ravel(), minlength=model.ndof)
     return me_s, me_b, M

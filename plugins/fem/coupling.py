@@ -148,7 +148,7 @@ def design_patterns(model, faces, design) -> list[tuple[str, np.ndarray, float]]
             el = model.mesh.face_elements(face)
             fr = fe_face_frame(model, face)
             p = cch_pressure(h, design.density, design.gravity)
-            d, v = pressure_pattern(model, el, lambda x: p((x - fr.anchor) @ fr.e2), order=4)
+            d, v = pressure_pattern(model, el, lambda x: p((x - fr.anchor) @ fr.e2), order=8)
             np.add.at(f, d.ravel(), v.ravel())
             width = fr.extent1[1] - fr.extent1[0]
         out.append((f"{design.code}_h{h:g}", f, 4.5 * design.density * design.gravity * h * h * width))

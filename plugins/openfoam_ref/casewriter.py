@@ -263,6 +263,50 @@ def _bracket_2d(cen: np.ndarray, p: np.ndarray, n: np.ndarray, h: float) -> list
     return [(int(a), 1.0 - w), (int(b), w)]
 
 
+def _bracket_3d(cen: np.ndarray, p: np.ndarray, n: np.ndarray, h: float) -> list[tuple[int, float]]:
+    """Faces (index, weight) interpolating bilinearly to p on a grid-aligned 3-D patch.
+
+    For a face whose normal lies along a grid axis the patch faces near p form a grid in
+    the two other axes: the four faces around p get bilinear weights. Otherwise, or when
+    one of the four is missing (an edge or a gap), the nearest face alone.
+    """
+    dist = np.linalg.norm(cen - p, axis=1)
+    nearest = [(int(dist.argmin()), 1.0)]
+    nn = np.abs(np.asarray(n, float))
+    if len(nn) != 3 or nn.max() < 0.999:
+        return nearest
+    ax = int(nn.argmax())
+    others = [a for a in range(3) if a != ax]
+    tol = 1e-9 * max(1.0, h)
+    near = np.nonzero(np.abs(cen[:, ax] - p[ax]) <= 0.5 * h + tol)[0]
+    if len(near) == 0:
+        return nearest
+    brackets = []
+    for a in others:
+        c = np.unique(np.round(cen[near, a], 12))
+        lo, hi = c[c <= p[a] + tol], c[c >= p[a] - tol]
+        if len(lo) == 0 or len(hi) == 0:  # beyond the patch's last faces along this axis: take the edge row
+            edge = float(hi.min() if len(lo) == 0 else lo.max())
+            brackets.append([(edge, 1.0)])
+            continue
+        c0, c1 = float(lo.max()), float(hi.min())
+        if c1 - c0 > 2.5 * h:
+            return nearest
+        t = 0.0 if c1 - c0 < tol else (p[a] - c0) / (c1 - c0)
+        brackets.append([(c0, 1.0 - t), (c1, t)] if c1 - c0 >= tol else [(c0, 1.0)])
+    out: dict[int, float] = {}
+    for c0, w0 in brackets[0]:
+        for c1, w1 in brackets[1]:
+            if w0 * w1 <= 1e-12:
+                continue
+            m = near[(np.abs(cen[near, others[0]] - c0) < tol + 1e-9) & (np.abs(cen[near, others[1]] - c1) < tol + 1e-9)]
+            if len(m) == 0:
+                return nearest
+            j = int(m[0])
+            out[j] = out.get(j, 0.0) + w0 * w1
+    return list(out.items()) or nearest
+
+
 def _sample_plan(scene, pm: M.PolyMesh, info: CaseInfo):
     """Per scene probe: which sampling locations on which patch, with weights."""
     dim = scene.dim
@@ -301,7 +345,7 @@ def _sample_plan(scene, pm: M.PolyMesh, info: CaseInfo):
         if dim == 2:
             picks = _bracket_2d(M.from_foam(cen, 2), p, nrm, info.h)
         else:
-            picks = [(int(np.linalg.norm(cen - pf, axis=1).argmin()), 1.0)]
+            picks = _bracket_3d(cen, pf, nrm, info.h)
         locs = per_patch.setdefault(patch, [])
         samples, sampled = [], []
         for j, w in picks:

@@ -41,12 +41,21 @@ def foam_env() -> dict[str, str]:
     return env
 
 
+_LIST_BLOCK = re.compile(r"\n(\d+)\n\(\n(?:[^\n]*\n)*?\)\n")
+
+
 def tail(path: Path, n: int = 25) -> str:
+    """The end of a log: from the last 'FOAM FATAL' message when there is one (long lists of
+    valid choices shortened), else the last n lines."""
     try:
-        lines = Path(path).read_text(errors="replace").splitlines()
+        text = Path(path).read_text(errors="replace")
     except OSError:
         return "(no log)"
-    return "\n".join(lines[-n:])
+    k = text.rfind("--> FOAM FATAL")
+    if k >= 0:
+        part = _LIST_BLOCK.sub(lambda m: f"\n({m.group(1)} entries)\n", text[k:])
+        return "\n".join(part.splitlines()[:n])
+    return "\n".join(text.splitlines()[-n:])
 
 
 def require(tools) -> None:
@@ -77,8 +86,9 @@ class SolverOutcome:
     message: str = ""
 
 
-def _diverged(log_text: str) -> bool:
-    return "sigFpe" in log_text or "Floating point exception" in log_text
+def _diverged(log_text: str, rc: int) -> bool:
+    """A floating-point trap (the solver's stack trace names sigFpe::sigHandler, or SIGFPE killed it)."""
+    return "sigFpe::sigHandler" in log_text or rc in (-8, 128 + 8)
 
 
 def run_solver(case_dir: Path, n_proc: int = 1, *, t_end: float | None = None,
@@ -150,7 +160,7 @@ def run_solver(case_dir: Path, n_proc: int = 1, *, t_end: float | None = None,
         return SolverOutcome("interrupted", rc, wall, log, "stopped on request")
     if rc == 0 and "End" in text[-200:]:
         return SolverOutcome("completed", rc, wall, log)
-    if _diverged(text):
+    if _diverged(text, rc):
         times = _TIME.findall(text.encode())
         t_last = float(times[-1]) if times else 0.0
         return SolverOutcome("diverged", rc, wall, log,

@@ -83,17 +83,25 @@ class SPHRun:
             self.grid, kernel=o.kernel, h=self.h, rho0=scene.rho0, c0=self.c0, gravity=scene.g, alpha=alpha,
             sps=sps, nu=scene.nu, dp=dp, diffusion=diff.kind if diff else None, delta=diff.delta if diff else 0.0,
             xsph=o.xsph, shepard=o.shepard_every > 0)
+        if o.boundary == "mdbc":
+            from .boundary import GhostDensityEvaluator
+
+            self.evaluator = GhostDensityEvaluator(self.evaluator, dim=dim, kernel=o.kernel, h=self.h,
+                                                   rho0=scene.rho0, c0=self.c0, g=scene.g, periodic_axis=pax,
+                                                   period=period)
         self.integrator = make_integrator(o.integrator, self.evaluator, h=self.h, c0=self.c0, rho0=scene.rho0,
                                           cfl=o.cfl, move_boundary=self._move if self.motion else None,
                                           shepard_every=o.shepard_every)
         extra = {"id": np.arange(len(parts.pos)), "tag": parts.tag}
+        if o.boundary == "mdbc":
+            extra["ghost"] = parts.ghost
         if self.motion is not None:
             extra["x_rest"] = parts.pos[:, 0].copy()
         self.state = ParticleState(parts.pos, np.zeros_like(parts.pos), parts.rho, parts.mass, parts.kind,
                                    extra=extra)
         offset = o.probe_offset if o.probe_offset is not None else self.h / dp
         self.probe_offset = offset
-        self.measure = Measurements(scene, effects, self.grid, self.h, o.kernel, offset)
+        self.measure = Measurements(scene, effects, self.grid, self.h, o.kernel, offset, o.probe_wet_threshold)
         n_out = int(math.floor(scene.t_end / scene.output_interval + 1e-9))
         self.times = np.arange(n_out + 1) * scene.output_interval
         self.series: dict[str, list] = {}
@@ -133,6 +141,7 @@ class SPHRun:
             "n_fluid": self.info["n_fluid"], "n_boundary": self.info["n_boundary"], "n_steps": int(st.step),
             "particle_steps": int(self.evaluator.particle_evaluations), "wall_time_s": float(wall),
             "h": self.h, "c0": self.c0, "kernel": self.opts.kernel, "integrator": self.opts.integrator,
+            "boundary": self.opts.boundary,
             "boundary_layers": self.info["layers"], "probe_offset_dp": self.probe_offset, "t_reached": float(st.t), "threads": numba.get_num_threads(),
         }
         return build_dataset(self.scene, self.series, attrs)

@@ -31,6 +31,7 @@ class Particles:
     rho: np.ndarray
     mass: np.ndarray
     tag: np.ndarray  # 0 fluid, 1 tank/bed, 2 structure, 3 paddle (moving)
+    ghost: np.ndarray  # offset from each boundary particle to its mirror across the wall (0 for fluid)
     info: dict = field(default_factory=dict)
 
 
@@ -98,6 +99,11 @@ def generate(scene, h: float, layers: int, paddle: float | None = None, hydrosta
         pad = behind_paddle & ~fixed_solid & (pts[:, 0] >= paddle - layers * dp)
         bnd |= pad
         tag[pad] = TAG_PADDLE
+    ghost = ghost_offsets(fixed_solid.reshape(shape), dp)
+    if paddle is not None:
+        ghost[pad] = 0.0
+        ghost[pad, 0] = 2.0 * (paddle - pts[pad, 0])
+
     # water
     wet = np.zeros(len(pts), bool)
     surf = np.full(len(pts), -np.inf)  # local water surface for the hydrostatic density
@@ -126,7 +132,20 @@ def generate(scene, h: float, layers: int, paddle: float | None = None, hydrosta
         rho = scene.rho0 * (1.0 + scene.rho0 * scene.g * depth / B) ** (1.0 / gamma)
     mass = np.full(len(out_pos), scene.rho0 * dp ** dim)
     info = {"n_fluid": int(fluid.sum()), "n_boundary": int(bnd.sum()), "layers": layers}
-    return Particles(out_pos, kind, rho, mass, tags, info)
+    gh = np.where(fluid[keep][:, None], 0.0, ghost[keep])
+    return Particles(out_pos, kind, rho, mass, tags, gh, info)
+
+
+def ghost_offsets(solid_grid: np.ndarray, dp: float) -> np.ndarray:
+    """Per lattice site (flattened), the offset to its mirror image across the nearest wall surface."""
+    dist, idx = ndimage.distance_transform_edt(solid_grid, return_indices=True)
+    shape = solid_grid.shape
+    here = np.indices(shape)
+    vec = (idx - here).reshape(len(shape), -1).T.astype(float)  # to the nearest open site, in sites
+    n = np.linalg.norm(vec, axis=1)
+    unit = np.divide(vec, n[:, None], out=np.zeros_like(vec), where=n[:, None] > 0)
+    d_surface = np.maximum(n - 0.5, 0.0) * dp
+    return unit * (2.0 * d_surface)[:, None]
 
 
 def _column_surface(pts, fluid, surf, dim, shape):

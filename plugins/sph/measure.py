@@ -26,7 +26,8 @@ SURFACE_THRESHOLD = 0.5  # kernel sum defining the free surface along a gauge li
 
 
 class Measurements:
-    def __init__(self, scene, effects, grid, h, kernel_kind, probe_offset):
+    def __init__(self, scene, effects, grid, h, kernel_kind, probe_offset, wet_threshold=KC_LIMIT):
+        self.kc_limit = float(wet_threshold)
         self.scene = scene
         self.grid = grid
         self.dim = scene.dim
@@ -61,8 +62,8 @@ class Measurements:
             p = np.zeros(self.n_probe)
             v = np.zeros((self.n_probe, self.dim))
             ks = np.zeros(self.n_probe)
-            self.sample(self.points, state.pos, state.vel, state.rho, press, state.mass, state.kind, cells.segs,
-                        g.lo, g.inv_cell, g.ncell, KC_LIMIT, p, v, ks)
+            self.sample(self.points, state.pos, state.vel, state.rho, press, state.mass, state.kind, cells.cell_start, cells.cell_end,
+                        g.lo, g.inv_cell, g.ncell, self.kc_limit, p, v, ks)
             out["pressure"] = p
             if self.want_force:
                 w = self.scene.probes.weight
@@ -72,13 +73,13 @@ class Measurements:
             p = np.zeros(self.n_vprobe)
             v = np.zeros((self.n_vprobe, self.dim))
             ks = np.zeros(self.n_vprobe)
-            self.sample(pts, state.pos, state.vel, state.rho, press, state.mass, state.kind, cells.segs,
-                        g.lo, g.inv_cell, g.ncell, KC_LIMIT, p, v, ks)
+            self.sample(pts, state.pos, state.vel, state.rho, press, state.mass, state.kind, cells.cell_start, cells.cell_end,
+                        g.lo, g.inv_cell, g.ncell, self.kc_limit, p, v, ks)
             out["velocity"] = v
         if self.n_gauge:
             z = np.zeros(self.n_gauge)
             self.elev(self.g_pos, self.g_z0, self.g_z1, 0.5 * self.scene.dp, state.pos, state.rho, state.mass,
-                      state.kind, cells.segs, g.lo, g.inv_cell, g.ncell, SURFACE_THRESHOLD, z)
+                      state.kind, cells.cell_start, cells.cell_end, g.lo, g.inv_cell, g.ncell, SURFACE_THRESHOLD, z)
             out["elevation"] = z - self.scene.gauges.still_level
         fl = state.kind == 0
         pos, vel, m = state.pos[fl], state.vel[fl], state.mass[fl]

@@ -214,6 +214,13 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
             _sps_tau(pos, vel, rho, mass, kind, slot, segs, tau)
         else:
             tau = np.empty((1, NT))
+        # per-particle P/rho^2 and volume m/rho: one division each instead of one per pair
+        prho2 = np.empty(n)
+        vol = np.empty(n)
+        for i in prange(n):
+            r_i = rho[i]
+            prho2[i] = press[i] / (r_i * r_i)
+            vol[i] = mass[i] / r_i
         for i in prange(n):
             xi = pos[i, 0]
             zi = pos[i, ZA]
@@ -222,7 +229,7 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
             vzi = vel[i, ZA]
             vyi = vel[i, 1] if THREE else 0.0
             rhoi = rho[i]
-            pri = press[i] / (rhoi * rhoi)
+            pri = prho2[i]
             fluid_i = kind[i] == 0
             ax = 0.0
             ay = 0.0
@@ -275,13 +282,14 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
                         dvy = vyi - vel[j, 1]
                         dot += dvy * dy
                     dr += mj * dot * fr
-                    dot_rr2 = dot / (r2 + ETA2)
+                    inv_r2e = 1.0 / (r2 + ETA2)
+                    dot_rr2 = dot * inv_r2e
                     m_ab = H * abs(dot_rr2)
                     if m_ab > mumax:
                         mumax = m_ab
                     if fluid_i:
                         rhoj = rho[j]
-                        p_ab = pri + press[j] / (rhoj * rhoj)
+                        p_ab = pri + prho2[j]
                         if VISC:
                             if dot < 0.0:
                                 p_ab -= ALPHA * C0 * H * dot_rr2 / (0.5 * (rhoi + rhoj))
@@ -292,7 +300,7 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
                             ay += fac * dy
                         if SPS:
                             # laminar viscosity (Lo & Shao 2002)
-                            vt = mj * NU4 * fr * r2 / ((r2 + ETA2) * (rhoi + rhoj))
+                            vt = mj * NU4 * fr * r2 * inv_r2e / (rhoi + rhoj)
                             ax += vt * dvx
                             az += vt * dvz
                             if THREE:
@@ -320,10 +328,10 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
                         if DIFF != 0:
                             if fluid_j:
                                 if DIFF == 1:
-                                    dr += (D2HC * (rhoi - rhoj) * fr * r2 / (r2 + ETA2)) * (mj / rhoj)
+                                    dr += D2HC * (rhoi - rhoj) * fr * r2 * inv_r2e * vol[j]
                                 else:
                                     drh = (rhoj - rhoi) - _hydro_drho(dz)
-                                    dr -= (D2HC * drh * fr * r2 / (r2 + ETA2)) * (mj / rhoj)
+                                    dr -= D2HC * drh * fr * r2 * inv_r2e * vol[j]
                         if XSPH:
                             if fluid_j:
                                 wf = mj * w_ker(r) / (0.5 * (rhoi + rhoj))

@@ -1,5 +1,5 @@
 """Record the OpenFOAM output the parser tests read: run wallbed.yaml with interFoam and keep
-tsunamicase.json and postProcessing/ (nothing else) under wallbed/. Run from the project root:
+tsunamicase.json and postProcessing/ (without the forces' moment.dat) under wallbed/. Run from the project root:
     .venv/bin/python tests/data/openfoam/record.py
 """
 import shutil
@@ -28,7 +28,7 @@ def main():
         shutil.rmtree(dest, ignore_errors=True)
         dest.mkdir()
         shutil.copy(case / "tsunamicase.json", dest)
-        shutil.copytree(case / "postProcessing", dest / "postProcessing")
+        shutil.copytree(case / "postProcessing", dest / "postProcessing", ignore=shutil.ignore_patterns("moment.dat"))
         (dest / "n_steps.txt").write_text(str(open(case / "log.interFoam").read().count("\nTime = ")) + "\n")
 
 

@@ -4,7 +4,7 @@ schema_version: 1
 name: openfoam_wallbed
 dimension: 2
 resolution: {dp: 0.05}
-time: {end: 0.6, output_interval: 0.01}
+time: {end: 0.4, output_interval: 0.01}
 domain: {tank: {min: [0.0, 0.0], max: [2.0, 0.8]}}
 bathymetry: {profile: [[0, 0], [0.8, 0.0], [1.6, 0.2], [2.0, 0.2]]}
 water:

@@ -1,0 +1,119 @@
+"""SPH against analytic solutions and measurements: hydrostatic tank, dam-break front, wall impact.
+
+References (../shared/data, see each PROVENANCE.txt):
+* Koshizuka & Oka (1996) MPS solution of the same n^2 = 2 column collapse (an inviscid
+  numerical reference: SPH must converge to it);
+* Martin & Moyce (1952) experiment, a = 2.25 in, n^2 = 2;
+* Buchner (2002) wall pressure P1 (Zhou et al. 1999 geometry).
+Tolerances come from the measurements written next to each (docs/validation.md has the tables).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from tests.sph_runs import run_cached
+
+G = 9.81
+
+
+def front_errors(ds, ref, a=0.2, t_max=3.0, t_min=0.5):
+    T = ds.time.values * np.sqrt(2 * G / a)
+    Z = ds.front_position.values / a
+    r = ref[(ref[:, 0] <= t_max) & (ref[:, 0] > t_min)]
+    return (np.interp(r[:, 0], T, Z) - r[:, 1]) / r[:, 1]
+
+
+@pytest.fixture(scope="module")
+def fronts(tmp_path_factory):
+    out = {}
+    for dp in ("0.02", "0.01"):
+        code, ds = run_cached("dambreak_2d.yaml", (f"resolution.dp={dp}",), str(tmp_path_factory.mktemp(f"db{dp}")))
+        assert code == 0
+        out[dp] = ds
+    return out
+
+
+def test_front_converges_to_inviscid_reference(fronts, data_dir):
+    ref = np.loadtxt(data_dir / "koshizuka_oka_1996_surge_front/pysph_koshizuka_oka_MPS_numerical.csv",
+                     delimiter=",", skiprows=1)
+    e_coarse = np.abs(front_errors(fronts["0.02"], ref)).max()
+    e_ci = np.abs(front_errors(fronts["0.01"], ref)).max()
+    # measured: a/dp = 10: 10.7 %, a/dp = 20 (CI): 4.7 %, a/dp = 40: 1.7 % (docs/validation.md)
+    assert e_ci <= 0.05
+    assert e_ci < 0.6 * e_coarse
+
+
+def test_front_against_martin_moyce_experiment(fronts, data_dir):
+    ref = np.loadtxt(data_dir / "martin_moyce_1952_surge_front/pysph_martin_moyce_n2_a2.25in.csv",
+                     delimiter=",", skiprows=1)
+    e = front_errors(fronts["0.01"], ref)
+    # The experiment lags every inviscid solution (gate release, bed friction): SPH runs ahead of it.
+    # measured at a/dp = 20: +9.9, +14.3, +11.7, +9.8 % at the four points with T <= 3
+    assert np.all(e > 0)
+    assert e.max() <= 0.15
+
+
+def test_front_run_is_physical(fronts):
+    ds = fronts["0.01"]
+    assert int(ds.n_outside.max()) == 0
+    assert float(ds.mass.max() - ds.mass.min()) == 0.0
+    assert float(ds.density_deviation_max.max()) < 0.03  # weakly compressible: measured 1.2 %
+
+
+@pytest.fixture(scope="module")
+def hydrostatic(tmp_path_factory):
+    code, ds = run_cached("hydrostatic_2d.yaml", (), str(tmp_path_factory.mktemp("hs")))
+    assert code == 0
+    return ds
+
+
+def test_hydrostatic_pressure_and_rest(hydrostatic):
+    ds = hydrostatic
+    assert float(ds.time[-1]) >= 10.0
+    late = ds.time.values >= 2.0  # after settling
+    z = ds.probe_position.sel(probe="bottom").values[-1] + ds.attrs["probe_offset_dp"] * ds.attrs["dp"]
+    expect = 1000.0 * G * (0.4 - z)  # the probe samples one h above the floor
+    p = ds.pressure.sel(probe="bottom").values[late]
+    assert abs(p.mean() / expect - 1) < 0.02
+    assert int(ds.n_outside.max()) == 0
+    # at rest: rms particle speed from the kinetic energy, relative to sqrt(g H)
+    m = float(ds.mass[0])
+    v_rms = np.sqrt(2 * ds.kinetic_energy.values[late] / m)
+    assert v_rms.max() < 0.01 * np.sqrt(G * 0.4)
+    assert abs(float(ds.elevation.values[late].mean())) < 0.25 * ds.attrs["dp"]
+
+
+def impact_metrics(T, P, window=2.0, threshold=0.1):
+    i = int(np.argmax(P > threshold))
+    ta = T[i]
+    w = (T >= ta) & (T <= ta + window)
+    return ta, P.max(), np.trapezoid(P[w], T[w])
+
+
+@pytest.fixture(scope="module")
+def wall(tmp_path_factory):
+    code, ds = run_cached("dambreak_wall_2d.yaml", ("resolution.dp=0.02",), str(tmp_path_factory.mktemp("dw")))
+    assert code == 0
+    return ds
+
+
+def test_wall_impact_is_stable(wall):
+    assert int(wall.n_outside.max()) == 0
+    assert float(wall.mass.max() - wall.mass.min()) == 0.0
+    assert float(wall.density_deviation_max.max()) < 0.1
+    assert np.all(np.isfinite(wall.pressure.values))
+
+
+def test_wall_pressure_against_buchner(wall, data_dir):
+    H = 0.6
+    ref = np.loadtxt(data_dir / "buchner_2002_dambreak_wall_pressure/trixiparticles_exp_pressure_sensor_P1.csv",
+                     delimiter=",", skiprows=1)
+    T = wall.time.values * np.sqrt(G / H)
+    P = wall.pressure.sel(probe="P1").values / (1000 * G * H)
+    ta_e, _, imp_e = impact_metrics(ref[:, 0], ref[:, 1])
+    ta_s, _, imp_s = impact_metrics(T, P)
+    # measured (H/dp = 30): arrival 2.72 vs 2.49 (experiment); see docs/validation.md for the impulse
+    assert abs(ta_s - ta_e) < 0.35
+    assert imp_s > 0
