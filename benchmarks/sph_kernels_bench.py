@@ -1,7 +1,7 @@
 """Throughput of the SPH numerics kernels alone (no scene, no driver): a 2-D dam break.
 
     .venv/bin/python benchmarks/sph_kernels_bench.py [--sizes 20000,80000] [--threads 1,2]
-                                                     [--steps 40] [--repeats 5]
+                                                     [--steps 40] [--repeats 5] [--reach 1]
 
 Builds a 2-D dam-break lattice (water column 1.2 x 0.6 m at the left end of a 3.22 m tank, three
 layers of DBC boundary particles on the bed and the side walls), sized so that fluid + boundary
@@ -68,7 +68,7 @@ def dp_for(n_target):
     return math.sqrt(lo * hi)
 
 
-def setup(n_target):
+def setup(n_target, reach=1):
     dp = dp_for(n_target)
     pos, kind = dambreak_2d(dp)
     n = len(pos)
@@ -78,7 +78,7 @@ def setup(n_target):
     st = ParticleState(pos, np.zeros((n, 2)), rho, np.full(n, RHO0 * dp * dp), kind)
     h = math.sqrt(2.0) * dp
     m = 4 * dp
-    grid = CellGrid([-m, -m], [TANK_L + m, TANK_H + m], h, reach=int(os.environ.get("SPH_REACH", "1")))
+    grid = CellGrid([-m, -m], [TANK_L + m, TANK_H + m], h, reach=reach)
     ev = make_evaluator(grid, kernel="wendland", h=h, rho0=RHO0, c0=c0, gravity=G, alpha=0.01,
                         diffusion="fourtakas", delta=0.1)
     integ = make_integrator("symplectic", ev, h=h, c0=c0, rho0=RHO0, cfl=0.2)
@@ -102,15 +102,17 @@ def main(argv=None):
     ap.add_argument("--steps", type=int, default=40, help="symplectic steps per timing")
     ap.add_argument("--warmup", type=int, default=100, help="steps run before timing")
     ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--reach", type=int, default=1,
+                    help="cells of 2h/reach (1: cells of the support 2h)")
     a = ap.parse_args(argv)
     sizes = [int(s) for s in a.sizes.split(",")]
     threads = [int(t) for t in a.threads.split(",")]
     print(f"numba {numba.__version__}, threading layer requested "
           f"{numba.config.THREADING_LAYER}, OMP_WAIT_POLICY={os.environ.get('OMP_WAIT_POLICY')}, "
-          f"cpus {os.cpu_count()}, load {os.getloadavg()[0]:.2f}")
+          f"cpus {os.cpu_count()}, load {os.getloadavg()[0]:.2f}, cell reach {a.reach}")
     rows = []
     for n_target in sizes:
-        dp, st, grid, ev, integ = setup(n_target)
+        dp, st, grid, ev, integ = setup(n_target, a.reach)
         numba.set_num_threads(max(threads))
         for _ in range(a.warmup):
             integ.step(st)
@@ -119,7 +121,6 @@ def main(argv=None):
         n = st.n
         for nt in threads:
             numba.set_num_threads(nt)
-            cl = ev.neighbours(st)
             b = ev(st)
             cl = ev.cells
 

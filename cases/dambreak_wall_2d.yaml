@@ -2,6 +2,9 @@
 # width 2H = 1.2 m, tank 5.366H = 3.22 m long. Wall pressure probes P1 (z = 0.16 m) and
 # P2 (z = 0.584 m) on the far wall, as in ../shared/data/buchner_2002_dambreak_wall_pressure.
 # CI: --set resolution.dp=0.02 (H/dp = 30); default H/dp = 60.
+# Boundary: mdbc (ghost-node wall density). Classic DBC leaves the wall particles compressed after
+# the impact and the fluid next to them reads far too low (docs/validation.md: P1 impulse -58 % with
+# DBC, -40 % with mDBC at H/dp = 60); --set solver.sph.boundary=dbc for the classic model.
 schema_version: 1
 name: dambreak_wall_2d
 description: Dam break impact on the far wall (Buchner 2002)
@@ -20,4 +23,4 @@ requests:
     - {structure: tank, faces: [xmax]}
   front: {axis: x}
 solver:
-  sph: {viscosity: {artificial: 0.01}, density_diffusion: 0.1}
+  sph: {viscosity: {artificial: 0.01}, density_diffusion: 0.1, boundary: mdbc}

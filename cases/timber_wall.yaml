@@ -5,8 +5,10 @@
 # Supported at both sides (steel plates on the flume walls): pinned side edges; bottom free.
 # Load: the 2-D SPH wall pressures of cases/linton_wall_2d.yaml (run it first), per metre of
 # width, applied uniformly across the 3.58 m width, averaged over 24 layers as in the study.
-# The study meshed 0.02 m in the loaded zone over 20 s; the default here is 0.05 m (0.025 m
-# below 1 m) to keep the explicit run to minutes. Without that run, try a step load:
+# The study meshed 0.02 m in the loaded zone over 20 s; the default here is 0.1 m, about 12 min
+# of explicit steps on one core (2e6 steps of 1900 elements). Finer element heights in the
+# loaded zone: --set structures.0.response.mesh.loaded_size=0.02 (with loaded_below: 0.8 m);
+# the step falls with the element size. Without the SPH run, try a step load:
 #   --set structures.0.response.load.source=step --set structures.0.response.load.pressure=5000
 schema_version: 1
 name: timber_wall
@@ -29,7 +31,7 @@ structures:
       materials:
         douglas_fir: {E: 7.0e9, nu: 0.22, rho: 530.0}
         plywood: {E: 7.7e9, nu: 0.22, rho: 750.0}
-      mesh: {size: 0.05, loaded_size: 0.025, loaded_below: 1.0}
+      mesh: {size: 0.1, loaded_below: 0.8}
       supports:
         - {where: sides, kind: pinned}
       damping: {ratio: 0.02}

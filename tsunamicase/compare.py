@@ -227,15 +227,25 @@ def read_reference(path: Path, *, scale_time: float = 1.0, scale_value: float = 
 
 
 def design_code_rows(run_dir: Path) -> list[dict]:
-    """Rows for the design-code values in ``run_dir/design_codes.nc`` (none if absent).
+    """Rows for the design codes in ``run_dir/design_codes.nc`` (none if absent).
 
-    Every variable without a time dimension becomes a row: code (the variable name),
-    value(s), units, long_name; a variable over one other dimension (e.g. per code or
-    per face) gives one row per entry, named ``var[label]``.
+    The design-code plugin's own table (:func:`tsunamicase.design_codes_plugin.design_code_rows`:
+    code, name, force, force_per_width, ratio, simulated_peak, force_units, in_range,
+    warnings) when the file has its layout; otherwise every variable without a time
+    dimension becomes a row ``{code, value, units, long_name}`` (one per entry of a 1-D
+    variable, named ``var[label]``).
     """
     path = Path(run_dir) / "design_codes.nc"
     if not path.is_file():
         return []
+    try:
+        from .design_codes_plugin import design_code_rows as plugin_rows
+
+        rows = plugin_rows(run_dir)
+        if rows:
+            return rows
+    except ImportError:
+        pass
     from .results import read_dataset
 
     ds = read_dataset(path)
@@ -253,6 +263,20 @@ def design_code_rows(run_dir: Path) -> list[dict]:
             for lab, val in zip(labels, var.values):
                 rows.append({"code": f"{name}[{lab}]", "value": float(val), "units": units, "long_name": long})
     return rows
+
+
+def _design_table(rows: list[dict]) -> tuple[list[str], list[list[str]]]:
+    """Header and cells of the design-code table for either row layout."""
+    if rows and "force" in rows[0]:
+        u = rows[0].get("force_units", "N")
+        head = ["code", "formula", f"design force [{u}]", "per width [N m-1]", f"simulated peak [{u}]",
+                "simulated / code", "in range"]
+        body = [[str(r["code"]), str(r.get("name", "")), _fmt(r["force"]), _fmt(r["force_per_width"]),
+                 _fmt(r.get("simulated_peak", math.nan)), _fmt(r.get("ratio", math.nan)),
+                 "yes" if r.get("in_range", True) else "no: " + str(r.get("warnings", ""))] for r in rows]
+        return head, body
+    head = ["code", "value", "units", "description"]
+    return head, [[str(r["code"]), _fmt(r["value"]), str(r["units"]), str(r["long_name"])] for r in rows]
 
 
 # ------------------------------------------------------------------ the comparison
@@ -324,10 +348,9 @@ def table_markdown(cmp: Comparison) -> str:
         d = r.as_dict()
         lines.append("| " + " | ".join(_fmt(d[k]) for k, _ in COLUMNS) + " |")
     if cmp.design_rows:
-        lines += ["", "## Design codes (design_codes.nc)", "", "| code | value | units | description |",
-                  "|---|---|---|---|"]
-        for d in cmp.design_rows:
-            lines.append(f"| {d['code']} | {_fmt(d['value'])} | {d['units']} | {d['long_name']} |")
+        head, body = _design_table(cmp.design_rows)
+        lines += ["", "## Design codes (design_codes.nc)", "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+        lines += ["| " + " | ".join(b) + " |" for b in body]
     return "\n".join(lines) + "\n"
 
 
@@ -338,8 +361,10 @@ def table_text(cmp: Comparison) -> str:
     out = ["  ".join(h.ljust(w[i]) for i, h in enumerate(heads))]
     out += ["  ".join(c.ljust(w[i]) for i, c in enumerate(b)) for b in body]
     if cmp.design_rows:
-        out += ["", "design codes (design_codes.nc):"]
-        out += [f"  {d['code']}: {_fmt(d['value'])} {d['units']}" for d in cmp.design_rows]
+        head, body = _design_table(cmp.design_rows)
+        w2 = [max(len(h), *(len(b[i]) for b in body)) for i, h in enumerate(head)]
+        out += ["", "design codes (design_codes.nc):", "  ".join(h.ljust(w2[i]) for i, h in enumerate(head))]
+        out += ["  ".join(c.ljust(w2[i]) for i, c in enumerate(b)) for b in body]
     out += [""] + [f"* {s}" for s in settings_text(cmp.settings)]
     return "\n".join(out)
 
@@ -354,9 +379,12 @@ def write_csv(cmp: Comparison, path: Path) -> None:
         for r in cmp.rows:
             d = r.as_dict()
             w.writerow([d[k] for k in keys])
-        for d in cmp.design_rows:
-            w.writerow(["design_code", d["code"], "design_codes.nc", d["units"]] + [""] * 2 + [d["value"]]
-                       + [""] * (len(keys) - 7))
+        if cmp.design_rows:
+            head, body = _design_table(cmp.design_rows)
+            w.writerow([])
+            w.writerow(["design_codes"] + head)
+            for b in body:
+                w.writerow(["design_code"] + b)
 
 
 def plot(cmp: Comparison, fig_dir: Path) -> list[Path]:

@@ -102,7 +102,9 @@ class GmshGeom(_Strict):
 class MeshSpec(_Strict):
     size: PositiveFloat = Field(..., description="element size [m]")
     loaded_size: PositiveFloat | None = Field(None, description="finer element size on the loaded zone [m] "
-                                              "(house: the front wall; stud wall: below 'loaded_below')")
+                                              "(house: the front wall's two directions, carried through the "
+                                              "panels that share them; stud wall: the element height below "
+                                              "'loaded_below')")
     loaded_below: PositiveFloat | None = Field(None, description="stud wall: height of the refined zone [m]")
 
 
@@ -231,6 +233,9 @@ class FemOptions(_Strict):
     dt: PositiveFloat | None = Field(None, description="requested time step [s]; reduced to the stable step if "
                                      "above it")
     safety: float = Field(0.9, gt=0, le=1, description="stable step = safety x critical step [1]")
+    dt_bound: Literal["element", "power"] = Field("element", description="critical step from the element "
+                                                  "eigenvalue bound (guaranteed) or from power iteration (the "
+                                                  "assembled operator's estimate, often larger)")
     power_iterations: int = Field(300, ge=0, description="power iterations checking the critical step (0: off) "
                                   "[1]")
     drilling_stiffness: PositiveFloat = Field(1e-3, description="drilling penalty relative to the membrane shear "

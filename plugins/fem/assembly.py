@@ -136,7 +136,7 @@ def build_model(mesh: Mesh, shell_sections: dict[str, ShellSection], beam_sectio
                                              float(beam_shear))
     else:
         Kb, Rb, bfr, lengths = np.zeros((0, 12, 12)), np.zeros((0, 5, 12)), np.zeros((0, 3, 3)), np.zeros(0)
-    side = np.linalg.norm(np.diff(np.concatenate([X, X[:, :1]], axis=1), axis=2), axis=2).min(axis=1) \
+    side = np.linalg.norm(np.diff(np.concatenate([X, X[:, :1]], axis=1), axis=1), axis=2).min(axis=1) \
         if ns else np.zeros(0)
     model = Model(mesh=mesh, ndof=6 * nn, Ks=Ks, dofs_s=element_dofs(mesh.shells), Ss=Ss, frames_s=fr, areas=areas,
                   Kb=Kb, dofs_b=element_dofs(mesh.beams), Rb=Rb, lengths=lengths, beam_E=E,

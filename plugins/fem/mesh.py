@@ -216,10 +216,14 @@ def stud_panel(width: float, height: float, s: np.ndarray, r: np.ndarray, studs,
     return m
 
 
-def stud_positions(width: float, spacing: float, ends: bool = True) -> list[float]:
-    """Studs every ``spacing`` from s = 0, plus one at the far end; without ``ends`` the two
-    end studs are left out (a neighbouring panel provides them)."""
-    pos = list(np.arange(0.0, width - 1e-9, spacing)) + [width]
+def stud_positions(width: float, spacing: float, ends: bool = True, min_gap: float | None = None) -> list[float]:
+    """Studs every ``spacing`` from s = 0, plus one at the far end (a stud closer than
+    ``min_gap``, default spacing/4, to the far end is left out: the end stud takes its
+    place and no sliver of elements is needed); without ``ends`` the two end studs are
+    left out (a neighbouring panel provides them)."""
+    gap = 0.25 * spacing if min_gap is None else min_gap
+    inner = [p for p in np.arange(0.0, width - 1e-9, spacing) if p < width - gap]
+    pos = inner + [width]
     if not ends:
         pos = [p for p in pos if 1e-9 < p < width - 1e-9]
     return [float(np.round(p, 9)) for p in pos]
@@ -258,25 +262,27 @@ def house(length, width, height, *, h, h_front, spacing, sheath_thickness, stud_
     """
     fn = {"front": "front", "back": "back", "right": "right", "left": "left", "top": "top"}
     fn.update(face_names or {})
-    sx_studs = stud_positions(length, spacing)
-    sy_studs = stud_positions(width, spacing)
-    xb = sx_studs + [length - v for v in sx_studs]
-    yb = sy_studs + [width - v for v in sy_studs]
-    gx = grid_coords(length, h, xb)
-    gy = grid_coords(width, h_front, yb)
+    xs = stud_positions(length, spacing)          # global x of the studs of the side walls and the roof joists
+    ys = stud_positions(width, spacing)           # global y of the studs of the front and back walls
+    gx = grid_coords(length, h, xs)
+    gy = grid_coords(width, h_front, ys)
     gz = grid_coords(height, h_front, [])
     X = np.array([1.0, 0, 0])
     Y = np.array([0, 1.0, 0])
     Z = np.array([0, 0, 1.0])
     kw = dict(sheath_thickness=sheath_thickness, stud_depth=stud_depth, back_sheathing=back_sheathing)
     rails = [0.0, height]
+
+    def inner(v, L):
+        return [p for p in v if 1e-9 < p < L - 1e-9]
+
+    rev = lambda L, v: sorted(float(np.round(L - p, 9)) for p in v)  # noqa: E731
     panels = [
-        # name, origin, e1, e2, s coords (along e1), r coords, studs, rails, double studs
-        ("front", (0, width, 0), -Y, Z, width - gy[::-1], gz, stud_positions(width, spacing), rails, True),
-        ("back", (length, 0, 0), Y, Z, gy, gz, stud_positions(width, spacing), rails, True),
-        ("right", (0, 0, 0), X, Z, gx, gz, stud_positions(length, spacing, ends=False), rails, False),
-        ("left", (length, width, 0), -X, Z, length - gx[::-1], gz, stud_positions(length, spacing, ends=False),
-         rails, False),
+        # name, origin, e1, e2, s coords (along e1), r coords, studs (s), rails, double end studs
+        ("front", (0, width, 0), -Y, Z, width - gy[::-1], gz, rev(width, ys), rails, True),
+        ("back", (length, 0, 0), Y, Z, gy, gz, ys, rails, True),
+        ("right", (0, 0, 0), X, Z, gx, gz, inner(xs, length), rails, False),
+        ("left", (length, width, 0), -X, Z, length - gx[::-1], gz, rev(length, inner(xs, length)), rails, False),
     ]
     m = empty_mesh()
     for name, o, a, b, s, r, studs, rl, dbl in panels:
@@ -285,8 +291,8 @@ def house(length, width, height, *, h, h_front, spacing, sheath_thickness, stud_
                        double_studs=(0.0, L) if dbl else (), double_rails=(height,), **kw)
         append(m, p)
     if roof:
-        studs = stud_positions(length, spacing, ends=False)
-        p = stud_panel(length, width, gx, gy, studs, [], origin=(0, 0, height), e1=X, e2=Y, face=fn["top"], **kw)
+        p = stud_panel(length, width, gx, gy, inner(xs, length), [], origin=(0, 0, height), e1=X, e2=Y,
+                       face=fn["top"], **kw)
         append(m, p)
     return merge_nodes(m, tol=1e-7)
 

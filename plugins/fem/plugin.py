@@ -93,7 +93,7 @@ class FEMPlugin(Plugin):
                                 safety=opts.safety, power_iters=opts.power_iterations,
                                 output_nodes=self._out_nodes(resp, model, opts), stresses=opts.stresses,
                                 progress=lambda d, tot: ctx.progress(d, tot, f"t = {d:.4g} s"),
-                                stop=ctx.stop_requested, log=log)
+                                stop=ctx.stop_requested, log=log, bound=opts.dt_bound)
             self._transient_vars(ds, model, res, opts)
             attrs.update(n_steps=res.n_steps, status=res.status, dt=res.dt, load=loading.description,
                          dt_critical_element=res.steps_info["dt_element"],
@@ -244,26 +244,24 @@ class FEMPlugin(Plugin):
 
     @staticmethod
     def _statics(ds, model, resp, designs, attrs, log):
-        labels, U, S, F, nominal = [], [], [], [], []
-        K = model.stiffness()
-        for d in designs:
-            for label, f, nom in design_patterns(model, resp.load.fe_faces, d):
-                u = static_solve(model, f, K)
-                labels.append(label)
-                U.append(u.reshape(-1, 6)[:, :3])
-                S.append(element_stresses(model, u)[2])
-                F.append(f.reshape(-1, 6)[:, :3].sum(axis=0))
-                nominal.append(nom)
-                groups = ds["element_group"].values
-                for g in np.unique(groups):
-                    attrs[f"static_{label}_peak_stress_{g}"] = float(np.max(S[-1][groups == g]))
-                log.info("fem: static %s: load %.4g N (4.5 rho g h^2 b = %.4g N), max |u| %.4g m, max stress "
-                         "%.4g Pa", label, np.linalg.norm(F[-1]), nom, np.abs(U[-1]).max(), S[-1].max())
-        ds.coords["load_case"] = labels
+        cases = [c for d in designs for c in design_patterns(model, resp.load.fe_faces, d)]
+        sol = static_solve(model, np.stack([c[1] for c in cases], axis=1))
+        groups = ds["element_group"].values
+        U, S, F = [], [], []
+        for k, (label, f, nom) in enumerate(cases):
+            u = sol[:, k]
+            U.append(u.reshape(-1, 6)[:, :3])
+            S.append(element_stresses(model, u)[2])
+            F.append(f.reshape(-1, 6)[:, :3].sum(axis=0))
+            for g in np.unique(groups):
+                attrs[f"static_{label}_peak_stress_{g}"] = float(np.max(S[-1][groups == g]))
+            log.info("fem: static %s: load %.4g N (4.5 rho g h^2 b = %.4g N), max |u| %.4g m, max stress %.4g Pa",
+                     label, np.linalg.norm(F[-1]), nom, np.abs(U[-1]).max(), S[-1].max())
+        ds.coords["load_case"] = [c[0] for c in cases]
         ds["static_displacement"] = _var(("load_case", "node", "axis"), np.array(U), "m",
                                          "static displacement under the design load")
         ds["static_stress_max_principal"] = _var(("load_case", "element"), np.array(S), "Pa",
                                                  "maximum principal stress under the design load")
         ds["static_applied_force"] = _var(("load_case", "axis"), np.array(F), "N", "applied design load")
-        ds["static_nominal_force"] = _var(("load_case",), np.array(nominal), "N",
+        ds["static_nominal_force"] = _var(("load_case",), np.array([c[2] for c in cases]), "N",
                                           "design formula force 4.5 rho g h^2 b")

@@ -56,13 +56,17 @@ def element_stresses(model: Model, u: np.ndarray):
 
 
 def choose_step(model: Model, requested: float | None, alpha: float, beta: float, safety: float = 0.9,
-                guard: bool = True, power_iters: int = 300, log=None) -> tuple[float, dict]:
-    """The step to run: ``safety`` times the element-bound critical step, or the requested
-    one when smaller. A requested step above it is reduced with a warning; with
-    ``guard=False`` (tests only) the requested step is used as given."""
+                guard: bool = True, power_iters: int = 300, log=None, bound: str = "element") -> tuple[float, dict]:
+    """The step to run: ``safety`` times the critical step (``bound``: the element
+    eigenvalue bound, or the power-iteration estimate), or the requested one when smaller.
+    A requested step above it is reduced with a warning; with ``guard=False`` (tests
+    only) the requested step is used as given."""
     log = log or log_
     info = critical_step(model, alpha, beta, power_iters)
-    stable = safety * min(info["dt_element"], info["dt_power"] if power_iters else math.inf)
+    if bound == "power" and power_iters:
+        stable = safety * info["dt_power"]
+    else:
+        stable = safety * min(info["dt_element"], info["dt_power"] if power_iters else math.inf)
     info["dt_stable"] = stable
     if power_iters and info["dt_power"] < info["dt_element"] * (1 - 1e-6):
         log.warning("power iteration found a smaller critical step (%.3e s) than the element bound (%.3e s)",
@@ -79,11 +83,12 @@ def choose_step(model: Model, requested: float | None, alpha: float, beta: float
 def run_transient(model: Model, load: LoadSet, duration: float, output_interval: float, *, dt: float | None = None,
                   alpha: float = 0.0, beta: float = 0.0, safety: float = 0.9, guard: bool = True,
                   power_iters: int = 300, output_nodes: np.ndarray | None = None, stresses: bool = True,
-                  progress=None, stop=None, log=None, blowup: float | None = None) -> TransientResult:
+                  progress=None, stop=None, log=None, blowup: float | None = None,
+                  bound: str = "element") -> TransientResult:
     """Integrate from rest over ``duration`` [s], recording every ``output_interval`` [s]."""
     log = log or log_
     t_wall = _time.perf_counter()
-    step, info = choose_step(model, dt, alpha, beta, safety, guard, power_iters, log)
+    step, info = choose_step(model, dt, alpha, beta, safety, guard, power_iters, log, bound)
     n_sub = max(1, math.ceil(output_interval / step - 1e-9))
     step = output_interval / n_sub
     n_out = max(1, math.ceil(duration / output_interval - 1e-9))

@@ -299,7 +299,8 @@ def _bracket_3d(cen: np.ndarray, p: np.ndarray, n: np.ndarray, h: float) -> list
         for c1, w1 in brackets[1]:
             if w0 * w1 <= 1e-12:
                 continue
-            m = near[(np.abs(cen[near, others[0]] - c0) < tol + 1e-9) & (np.abs(cen[near, others[1]] - c1) < tol + 1e-9)]
+            on = (np.abs(cen[near, others[0]] - c0) < tol + 1e-9) & (np.abs(cen[near, others[1]] - c1) < tol + 1e-9)
+            m = near[on]
             if len(m) == 0:
                 return nearest
             j = int(m[0])

@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from . import casewriter as cw
-from .foamdict import Dimensioned, Dimensions, Quoted, Uniform, read_foam_file, read_list_file, write_foam_file
+from .foamdict import Dimensioned, Dimensions, Uniform, read_foam_file, read_list_file, write_foam_file
 from .runner import foam_env
 
 L, HGT, T = 0.6, 0.6, 0.02
@@ -107,11 +107,11 @@ def potential_flow_check(shear: float, root: Path) -> dict:
     b = np.zeros((nc, 3))
     n = S / np.linalg.norm(S, axis=1, keepdims=True)
     keep = np.abs(n[:, 1]) < 0.5  # the empty front/back faces take no part
-    for cells, sign in ((own, 1.0), (nei, 1.0)):
+    for cells in (own, nei):  # n_f S_f and n_f phi_f are the same seen from either side
         k = np.arange(len(cells))
         k = k[keep[k]]
         np.add.at(Tn, cells[k], n[k, :, None] * S[k, None, :])
-        np.add.at(b, cells[k], n[k] * phi[k, None] * sign)
+        np.add.at(b, cells[k], n[k] * phi[k, None])
     Tn[:, 1, 1] += 1.0
     U_np = np.linalg.solve(Tn, b[..., None])[..., 0]
     flux_err = float(np.abs(phi_i - S[:ni, 0]).max() / np.abs(S[:ni, 0]).max())

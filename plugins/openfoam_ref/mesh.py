@@ -33,7 +33,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .foamdict import read_foam_file, read_list_file, write_foam_file
+from .foamdict import read_list_file, write_foam_file
 
 TANK_FACES_2D = ("xmin", "xmax", "zmin")
 TANK_FACES_3D = ("xmin", "xmax", "ymin", "ymax", "zmin")
@@ -524,4 +524,4 @@ def patch_types(case_dir: Path) -> dict[str, str]:
 
 
 __all__ = ["Grid", "PolyMesh", "plan_grid", "write_mesh", "read_polymesh", "block_mesh_dict", "castellate",
-           "write_polymesh", "to_foam", "from_foam", "patch_name", "patch_types", "read_foam_file"]
+           "write_polymesh", "to_foam", "from_foam", "patch_name", "patch_types"]

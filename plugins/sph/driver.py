@@ -140,6 +140,7 @@ class SPHRun:
             "plugin": "sph", "status": status, "message": message, "n_particles": int(st.n),
             "n_fluid": self.info["n_fluid"], "n_boundary": self.info["n_boundary"], "n_steps": int(st.step),
             "particle_steps": int(self.evaluator.particle_evaluations), "wall_time_s": float(wall),
+            "first_step_s": float(getattr(self, "first_step_s", 0.0)),
             "h": self.h, "c0": self.c0, "kernel": self.opts.kernel, "integrator": self.opts.integrator,
             "boundary": self.opts.boundary,
             "boundary_layers": self.info["layers"], "probe_offset_dp": self.probe_offset, "t_reached": float(st.t), "threads": numba.get_num_threads(),
@@ -190,6 +191,7 @@ class SPHRun:
         last_ckpt = t0
         good = (self.state.copy(), self.k, {k: list(v) for k, v in self.series.items()})
         dt_start = None
+        first_step_s = None
         symplectic = self.opts.integrator == "symplectic"
         status, message = STATUS_COMPLETED, ""
         n_times = len(self.times)
@@ -204,6 +206,8 @@ class SPHRun:
                 if remaining < st.dt:
                     st.dt = remaining
             self.integrator.step(st)
+            if first_step_s is None:
+                first_step_s = time.perf_counter() - t0  # includes the kernels' JIT compilation
             bad = first_nonfinite(st.pos, st.vel, st.rho)
             if bad >= 0:
                 status = STATUS_DIVERGED
@@ -232,6 +236,7 @@ class SPHRun:
                     ctx.flush(self.dataset("interrupted", "partial results (run in progress)", wall))
                     last_ckpt = now
         wall = self.wall_before + time.perf_counter() - t0
+        self.first_step_s = first_step_s or 0.0
         if status == STATUS_DIVERGED:
             log.error("sph diverged: %s", message)
             gstate, gk, gseries = good

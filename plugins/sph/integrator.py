@@ -150,6 +150,16 @@ class ForceEvaluator:
         self.cells = cl
         return cl
 
+    def refresh(self, state: ParticleState) -> tuple[CellList, np.ndarray]:
+        """For sampling (probes, gauges, outputs) at the CURRENT positions: rebuild the cells,
+        reorder ``state`` and return ``(cells, pressure)`` (pressure: (N,) Tait, a buffer
+        valid until the next evaluation). After ``integrator.step`` the cells held in
+        ``self.cells`` belong to the corrector's positions, not the final ones."""
+        b = self._buffers(state.n, state.dim)
+        cl = self.neighbours(state)
+        self.pressure_all(state.rho, b.press)
+        return cl, b.press
+
     def __call__(self, state: ParticleState, shepard: bool = False) -> Rates:
         b = self._buffers(state.n, state.dim)
         cl = self.neighbours(state)

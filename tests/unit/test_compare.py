@@ -129,6 +129,27 @@ def test_design_code_rows(tmp_path):
     assert "Design codes" in C.table_markdown(cmp)
 
 
+def test_design_code_rows_from_the_plugin_layout(tmp_path):
+    d = tmp_path / "run"
+    d.mkdir()
+    codes = ["osu", "fema_drag"]
+    ds = xr.Dataset({"design_force": (("code",), np.array([1500.0, 900.0]), {"units": "N m-1"}),
+                     "design_force_per_width": (("code",), np.array([1500.0, 900.0]), {"units": "N m-1"}),
+                     "ratio_simulated_to_code": (("code",), np.array([0.8, 1.33]), {"units": "1"}),
+                     "in_range": (("code",), np.array([1, 0], dtype=np.int8), {"units": "1"}),
+                     "range_warnings": (("code",), np.array(["", "Froude out of range"], dtype=object)),
+                     "code_name": (("code",), np.array(["OSU", "FEMA drag"], dtype=object)),
+                     "force_peak": ((), 1200.0, {"units": "N m-1"})}, coords={"code": codes})
+    write_dataset(ds, d / "design_codes.nc")
+    rows = C.design_code_rows(d)
+    assert [r["code"] for r in rows] == codes and rows[0]["force"] == 1500.0 and rows[1]["in_range"] is False
+    _run(tmp_path, "run")
+    cmp = C.compare([d])
+    md = C.table_markdown(cmp)
+    assert "| osu | OSU | 1500 |" in md and "Froude out of range" in md
+    assert "simulated / code" in C.table_text(cmp)
+
+
 def test_cli_compare(tmp_path):
     from tsunamicase.cli import app
 

@@ -44,7 +44,7 @@ def test_missing_provider_names_key_and_install(cases_dir):
     with pytest.raises(PlanError) as ei:
         make_plan(loaded.spec, plugins)
     assert ei.value.key == "requests.crosscheck"
-    assert "apt-get install openfoam" in str(ei.value)
+    assert "apt-get install" in str(ei.value) and "openfoam" in str(ei.value)
 
 
 def test_no_provider_at_all(cases_dir):
@@ -77,7 +77,11 @@ def test_fake_plugin_ordering():
            "domain": {"tank": {"min": [0, 0], "max": [2, 1]}},
            "water": [{"block": {"min": [0, 0], "max": [0.5, 0.5]}}],
            "structures": [{"name": "w", "wall": {"x": 1.5, "thickness": 0.1, "height": 0.5},
-                           "response": {"model": "plate", "faces": ["front"]}}],
+                           "response": {"model": "plate", "faces": ["front"],
+                                        "plate": {"width": 1.0, "height": 0.5, "thickness": 0.01,
+                                                  "material": "steel"},
+                                        "materials": {"steel": {"E": 2.0e11, "nu": 0.3, "rho": 7850.0}},
+                                        "mesh": {"size": 0.1}, "load": {"source": "fluid"}}}],
            "solver": {"sph": {"viscosity": {"artificial": None}, "density_diffusion": None}, "fluid": "sph"}}
     raw["solver"]["fluid"] = "sph"
     spec = load_text(yaml.safe_dump(raw)).spec

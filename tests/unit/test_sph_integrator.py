@@ -93,9 +93,7 @@ def test_hydrostatic_column_stays_at_rest(scheme, t_end, kw):
     assert vmax < 0.1 * math.sqrt(G * H), vmax
     # bottom pressure ~ rho g H (loose: DBC walls, 0.5 s only, no time averaging)
     sample, _, _ = make_interpolator(2, "wendland", h)
-    ev(st)                                   # fresh cells + pressure at the final state
-    press = ev._buf.press
-    cl = ev.cells
+    cl, press = ev.refresh(st)               # fresh cells + pressure at the final state
     zp = np.array([0.05, 0.10, 0.15])
     pts = np.c_[np.full(3, W / 2), zp]
     p, v, ks = np.empty(3), np.empty((3, 2)), np.empty(3)

@@ -4,18 +4,14 @@ from __future__ import annotations
 
 import typer
 
-from . import case_cmds, plugins_cmd
+from . import bench_cmd, case_cmds, compare_cmd, plugins_cmd
 
 app = typer.Typer(help="Tsunami-like bores and storm waves on coastal structures: cases, plans, runs.",
                   no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False)
 case_cmds.register(app)
 plugins_cmd.register(app)
-try:
-    from . import compare_cmd  # noqa: F401  (optional command groups register themselves)
-
-    compare_cmd.register(app)
-except ImportError:
-    pass
+bench_cmd.register(app)
+compare_cmd.register(app)
 
 
 def main() -> None:

@@ -34,6 +34,7 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 from numba import prange
+from ._memo import memoize_factory
 
 
 @dataclass
@@ -58,6 +59,7 @@ class CellList:
     occupied: np.ndarray
 
 
+@memoize_factory
 def make_cells(dim: int, periodic_axis: int | None = None, reach: int = 1):
     """Jitted cell-list builders for ``dim``; returns
     ``(build_cells, build_segments, point_cell, cell_segments)``:
@@ -224,6 +226,7 @@ def make_cells(dim: int, periodic_axis: int | None = None, reach: int = 1):
     return build_cells, build_segments, point_cell, cell_segments
 
 
+@memoize_factory
 def make_wrap(axis: int, lo: float, period: float):
     """Jitted ``wrap(pos)``: in place, maps ``pos[:, axis]`` into ``[lo, lo + period)``."""
     AX = int(axis)

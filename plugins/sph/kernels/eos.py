@@ -14,12 +14,14 @@ from __future__ import annotations
 import numba
 import numpy as np
 from numba import prange
+from ._memo import memoize_factory
 
 
 def tait_B(rho0: float, c0: float, gamma: float = 7.0) -> float:
     return c0 * c0 * rho0 / gamma
 
 
+@memoize_factory
 def make_tait(rho0: float, c0: float, gamma: float = 7.0):
     RHO0 = float(rho0)
     INV_RHO0 = 1.0 / RHO0

@@ -34,8 +34,10 @@ from numba import prange
 
 from .cells import make_cells
 from .smoothing import make_kernel
+from ._memo import memoize_factory
 
 
+@memoize_factory
 def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
                       periodic_axis: int | None = None, period: float | None = None,
                       reach: int = 1):

@@ -49,6 +49,7 @@ from numba import prange
 
 from .eos import tait_B
 from .smoothing import make_kernel
+from ._memo import memoize_factory
 
 DIFFUSION_KINDS = (None, "fourtakas", "molteni")
 
@@ -64,6 +65,7 @@ def _gravity_vector(gravity, dim):
     return g.copy()
 
 
+@memoize_factory
 def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0: float = 1000.0,
                c0: float, gravity=9.81, alpha: float | None = 0.01, sps: bool = False,
                nu: float = 1.0e-6, dp: float | None = None, cs_smag: float = 0.12,
@@ -89,6 +91,7 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
     w_ker, f_ker = make_kernel(kernel_kind, dim, h)
     gvec = _gravity_vector(gravity, dim)
 
+    DIM = dim
     THREE = dim == 3
     ZA = dim - 1
     H = float(h)
@@ -101,6 +104,7 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
     GZ = float(gvec[ZA])
     VISC = alpha is not None and alpha != 0.0
     ALPHA = float(alpha) if VISC else 0.0
+    AV2 = 2.0 * ALPHA * C0 * H
     SPS = bool(sps)
     NU4 = 4.0 * float(nu)
     SMAG = (float(cs_smag) * float(dp)) ** 2 if SPS else 0.0
@@ -228,14 +232,49 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
             vxi = vel[i, 0]
             vzi = vel[i, ZA]
             vyi = vel[i, 1] if THREE else 0.0
+            c = slot[i]
+            dr = 0.0
+            mumax = 0.0
+            if kind[i] != 0:
+                # boundary particle: continuity from its fluid neighbours only (DBC)
+                for s in range(nseg):
+                    for j in range(segs[c, s, 0], segs[c, s, 1]):
+                        dx = xi - pos[j, 0]
+                        dz = zi - pos[j, ZA]
+                        dy = yi - pos[j, 1] if THREE else 0.0
+                        if PERIODIC:
+                            if PAX == 0:
+                                dx -= PER * math.floor(dx * INV_PER + 0.5)
+                            elif PAX == ZA:
+                                dz -= PER * math.floor(dz * INV_PER + 0.5)
+                            else:
+                                dy -= PER * math.floor(dy * INV_PER + 0.5)
+                        r2 = dx * dx + dz * dz
+                        if THREE:
+                            r2 += dy * dy
+                        if r2 >= SUPP2 or kind[j] != 0:
+                            continue
+                        fr = f_ker(math.sqrt(r2))
+                        dot = (vxi - vel[j, 0]) * dx + (vzi - vel[j, ZA]) * dz
+                        if THREE:
+                            dot += (vyi - vel[j, 1]) * dy
+                        dr += mass[j] * dot * fr
+                        m_ab = H * abs(dot) / (r2 + ETA2)
+                        if m_ab > mumax:
+                            mumax = m_ab
+                drho[i] = dr
+                mu[i] = mumax
+                for d in range(DIM):
+                    acc[i, d] = 0.0
+                    if XSPH:
+                        xsph_out[i, d] = 0.0
+                continue
+            # fluid particle: every neighbour (self included: all its terms vanish, r_ab = 0)
             rhoi = rho[i]
             pri = prho2[i]
-            fluid_i = kind[i] == 0
             ax = 0.0
             ay = 0.0
             az = 0.0
-            dr = 0.0
-            mumax = 0.0
             sx = 0.0
             sy = 0.0
             sz = 0.0
@@ -251,7 +290,6 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
                     t_xx = tau[i, 0]
                     t_xz = tau[i, 1]
                     t_zz = tau[i, 2]
-            c = slot[i]
             for s in range(nseg):
                 for j in range(segs[c, s, 0], segs[c, s, 1]):
                     dx = xi - pos[j, 0]
@@ -267,14 +305,12 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
                     r2 = dx * dx + dz * dz
                     if THREE:
                         r2 += dy * dy
-                    if r2 >= SUPP2 or j == i:
-                        continue
-                    fluid_j = kind[j] == 0
-                    if not (fluid_i or fluid_j):
+                    if r2 >= SUPP2:
                         continue
                     r = math.sqrt(r2)
                     fr = f_ker(r)
                     mj = mass[j]
+                    rhoj = rho[j]
                     dvx = vxi - vel[j, 0]
                     dvz = vzi - vel[j, ZA]
                     dot = dvx * dx + dvz * dz
@@ -287,25 +323,25 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
                     m_ab = H * abs(dot_rr2)
                     if m_ab > mumax:
                         mumax = m_ab
-                    if fluid_i:
-                        rhoj = rho[j]
-                        p_ab = pri + prho2[j]
-                        if VISC:
-                            if dot < 0.0:
-                                p_ab -= ALPHA * C0 * H * dot_rr2 / (0.5 * (rhoi + rhoj))
-                        fac = -mj * p_ab * fr
-                        ax += fac * dx
-                        az += fac * dz
+                    p_ab = pri + prho2[j]
+                    if VISC:
+                        # Pi_ab = -alpha c0 mu_ab / rho_ab when v_ab.r_ab < 0 (branch-free)
+                        p_ab -= AV2 * min(dot_rr2, 0.0) / (rhoi + rhoj)
+                    fac = -mj * p_ab * fr
+                    ax += fac * dx
+                    az += fac * dz
+                    if THREE:
+                        ay += fac * dy
+                    if SPS:
+                        # laminar viscosity (Lo & Shao 2002)
+                        vt = mj * NU4 * fr * r2 * inv_r2e / (rhoi + rhoj)
+                        ax += vt * dvx
+                        az += vt * dvz
                         if THREE:
-                            ay += fac * dy
-                        if SPS:
-                            # laminar viscosity (Lo & Shao 2002)
-                            vt = mj * NU4 * fr * r2 * inv_r2e / (rhoi + rhoj)
-                            ax += vt * dvx
-                            az += vt * dvz
-                            if THREE:
-                                ay += vt * dvy
-                            if fluid_j:
+                            ay += vt * dvy
+                    if DIFF != 0 or SPS or XSPH:
+                        if kind[j] == 0:
+                            if SPS:
                                 frx = fr * dx
                                 frz = fr * dz
                                 if THREE:
@@ -325,15 +361,12 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
                                     s_zz = t_zz + tau[j, 2]
                                     ax += mj * (s_xx * frx + s_xz * frz)
                                     az += mj * (s_xz * frx + s_zz * frz)
-                        if DIFF != 0:
-                            if fluid_j:
-                                if DIFF == 1:
-                                    dr += D2HC * (rhoi - rhoj) * fr * r2 * inv_r2e * vol[j]
-                                else:
-                                    drh = (rhoj - rhoi) - _hydro_drho(dz)
-                                    dr -= D2HC * drh * fr * r2 * inv_r2e * vol[j]
-                        if XSPH:
-                            if fluid_j:
+                            if DIFF == 1:
+                                dr += D2HC * (rhoi - rhoj) * fr * r2 * inv_r2e * vol[j]
+                            elif DIFF == 2:
+                                drh = (rhoj - rhoi) - _hydro_drho(dz)
+                                dr -= D2HC * drh * fr * r2 * inv_r2e * vol[j]
+                            if XSPH:
                                 wf = mj * w_ker(r) / (0.5 * (rhoi + rhoj))
                                 sx -= wf * dvx
                                 sz -= wf * dvz
@@ -341,16 +374,10 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
                                     sy -= wf * dvy
             drho[i] = dr
             mu[i] = mumax
-            if fluid_i:
-                acc[i, 0] = ax + GX
-                acc[i, ZA] = az + GZ
-                if THREE:
-                    acc[i, 1] = ay + GY
-            else:
-                acc[i, 0] = 0.0
-                acc[i, ZA] = 0.0
-                if THREE:
-                    acc[i, 1] = 0.0
+            acc[i, 0] = ax + GX
+            acc[i, ZA] = az + GZ
+            if THREE:
+                acc[i, 1] = ay + GY
             if XSPH:
                 xsph_out[i, 0] = EPS * sx
                 xsph_out[i, ZA] = EPS * sz

@@ -16,8 +16,10 @@ import numba
 from numba import prange
 
 from .smoothing import make_kernel
+from ._memo import memoize_factory
 
 
+@memoize_factory
 def make_shepard(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
                  periodic_axis: int | None = None, period: float | None = None):
     w_ker, _ = make_kernel(kernel_kind, dim, h)

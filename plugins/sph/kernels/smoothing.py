@@ -16,6 +16,7 @@ from __future__ import annotations
 import math
 
 import numba
+from ._memo import memoize_factory
 
 KINDS = ("wendland", "cubic")
 SUPPORT_FACTOR = 2.0  # support radius = SUPPORT_FACTOR * h for both kernels
@@ -37,6 +38,7 @@ def kernel_support(h: float) -> float:
     return SUPPORT_FACTOR * h
 
 
+@memoize_factory
 def make_kernel(kind: str = "wendland", dim: int = 2, h: float = 1.0):
     """Return ``(w, f)``: jitted ``w(r)`` and ``f(r) = (dW/dr)/r`` for the kernel ``kind``.
 

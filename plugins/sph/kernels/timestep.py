@@ -15,10 +15,12 @@ import math
 import numba
 import numpy as np
 from numba import prange
+from ._memo import memoize_factory
 
 _NCHUNK = 64
 
 
+@memoize_factory
 def make_timestep(h: float, c0: float, cfl: float = 0.2):
     H = float(h)
     C0 = float(c0)
