@@ -9,12 +9,15 @@ is about the requested particle count, runs a few symplectic steps to leave the 
 then times, for each thread count:
 
 * ``rates``: one rate evaluation alone (cells prebuilt) and
-* ``eval``: one full force evaluation (periodic wrap, cell build, reorder, EOS, rates),
+* ``eval``: one full force evaluation (cell build, reorder, EOS, rates) at unchanged
+  positions (so the reorder is skipped: the identity permutation is detected),
 * ``step``: full symplectic steps (2 evaluations + updates + dt),
 
 and prints particle-steps per second. Counting (issue 3): one force evaluation of one particle
 (fluid or boundary) is one particle-step, so a symplectic step of N particles is 2N
 particle-steps. Medians over ``--repeats``; the machine may be shared, so rerun when quiet.
+The last column divides by CPU seconds (all threads) instead of wall seconds: on a loaded
+machine it still tells what the code costs (with 1 thread it is the quiet-machine throughput).
 Physics as the default case: Wendland, h = sqrt(2) dp, c0 = 10 sqrt(g H), alpha = 0.01,
 Fourtakas diffusion delta = 0.1, CFL 0.2.
 """
@@ -86,13 +89,16 @@ def setup(n_target, reach=1):
 
 
 def median_time(fn, repeats, inner):
-    ts = []
+    """Median wall seconds per call, and median CPU seconds (all threads) per call."""
+    ts, cs = [], []
     for _ in range(repeats):
         t = time.perf_counter()
+        c = time.process_time()
         for _ in range(inner):
             fn()
         ts.append((time.perf_counter() - t) / inner)
-    return statistics.median(ts)
+        cs.append((time.process_time() - c) / inner)
+    return statistics.median(ts), statistics.median(cs)
 
 
 def main(argv=None):
@@ -129,20 +135,21 @@ def main(argv=None):
                          b.acc, b.drho, b.mu, b.xsph)
 
             inner = max(3, int(2e6 / n))
-            t_r = median_time(rates_only, a.repeats, inner)
-            t_e = median_time(lambda: ev(st), a.repeats, inner)
-            t_s = median_time(lambda: integ.step(st), a.repeats, a.steps)
-            rows.append((n, dp, nt, t_r, t_e, t_s))
+            t_r, _ = median_time(rates_only, a.repeats, inner)
+            t_e, _ = median_time(lambda: ev(st), a.repeats, inner)
+            t_s, c_s = median_time(lambda: integ.step(st), a.repeats, a.steps)
+            rows.append((n, dp, nt, t_r, t_e, t_s, c_s))
             print(f"N={n:7d} dp={dp:.5f} threads={nt}: rates {t_r * 1e3:7.2f} ms "
                   f"({n / t_r / 1e6:5.2f} M/s)  eval {t_e * 1e3:7.2f} ms ({n / t_e / 1e6:5.2f} M/s)"
                   f"  symplectic step {t_s * 1e3:7.2f} ms ({2 * n / t_s / 1e6:5.2f} M "
-                  f"particle-steps/s)", flush=True)
+                  f"particle-steps/s; {2 * n / c_s / 1e6:5.2f} M per CPU-second)", flush=True)
     print()
     print("| particles | threads | rates only (M/s) | full evaluation (M/s) | symplectic step "
-          "(M particle-steps/s) |")
-    print("|---|---|---|---|---|")
-    for n, dp, nt, t_r, t_e, t_s in rows:
-        print(f"| {n} | {nt} | {n / t_r / 1e6:.2f} | {n / t_e / 1e6:.2f} | {2 * n / t_s / 1e6:.2f} |")
+          "(M particle-steps/s) | step per CPU-second (M) |")
+    print("|---|---|---|---|---|---|")
+    for n, dp, nt, t_r, t_e, t_s, c_s in rows:
+        print(f"| {n} | {nt} | {n / t_r / 1e6:.2f} | {n / t_e / 1e6:.2f} | {2 * n / t_s / 1e6:.2f} "
+              f"| {2 * n / c_s / 1e6:.2f} |")
 
 
 if __name__ == "__main__":

@@ -3,8 +3,10 @@
 # bottom plates, double end studs on the front and back walls), pinned along the base.
 # Transient load: the 3-D SPH face pressures of the cube case (cases/cube_bore_3d.yaml, 0 deg;
 # run it first), scaled x3 by Froude similarity (lengths x3, pressures x3, times x sqrt 3) and
-# averaged over 10 horizontal layers per face, for 2.6 s. Quasi-static comparison: the CCH
-# load 4.5 rho g h^2 b for bore heights 0.60 m (H/h0 = 0.3) and 0.96 m (H/h0 = 0.5), prototype.
+# averaged over 10 horizontal layers per wall face (the roof keeps its panels), for 2.6 s.
+# Quasi-static comparison: the CCH load 4.5 rho g h^2 b on the front wall for bore heights
+# 0.60 m (H/h0 = 0.3) and 0.96 m (H/h0 = 0.5), prototype scale.
+# About 11 min of explicit steps at the default mesh (12 200 elements, dt 1.5e-5 s).
 # The study meshed the front wall at 0.05 m and the rest at 0.1 m
 # (--set structures.0.response.mesh.loaded_size=0.05); the default meshes 0.1 m everywhere.
 # Without the cube run, try: --set structures.0.response.load.source=step
@@ -37,7 +39,7 @@ structures:
       load:
         source: file
         path: ../runs/cube_bore_3d/sph.nc
-        surface: cube.front
+        surface: cube                 # every face of the scene's structure 'cube' (front, back, left, right, top)
         scale: 3.0
         layers: 10
         fe_faces: [front]

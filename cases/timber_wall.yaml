@@ -6,7 +6,7 @@
 # Load: the 2-D SPH wall pressures of cases/linton_wall_2d.yaml (run it first), per metre of
 # width, applied uniformly across the 3.58 m width, averaged over 24 layers as in the study.
 # The study meshed 0.02 m in the loaded zone over 20 s; the default here is 0.1 m, about 12 min
-# of explicit steps on one core (2e6 steps of 1900 elements). Finer element heights in the
+# of explicit steps on one core (1.5e6 steps of 1500 elements). Finer element heights in the
 # loaded zone: --set structures.0.response.mesh.loaded_size=0.02 (with loaded_below: 0.8 m);
 # the step falls with the element size. Without the SPH run, try a step load:
 #   --set structures.0.response.load.source=step --set structures.0.response.load.pressure=5000

@@ -159,13 +159,15 @@ class ResponseLoad(_Strict):
     face_map: dict[str, str] = Field(default_factory=dict, description="scene face -> FE face (default: same "
                                      "name)")
     layers: int | None = Field(None, ge=1, description="average the pressures over this many horizontal bands "
-                               "of each face, each applied uniformly across the face [1]")
+                               "of each wall face, each applied uniformly across the face (roofs keep their "
+                               "probes) [1]")
     anchor: list[float] | None = Field(None, min_length=2, max_length=3, description="bottom-centre point of "
                                        "the loaded fluid face, fluid coordinates [m] (default: from the scene "
                                        "face or the probes)")
     path: str | None = Field(None, description="file: a results netCDF (pressure, probe_position, ...) or a CSV "
                              "(time, then one pressure column per height), relative to the case file")
-    surface: str | None = Field(None, description="file: probe surface to use ('structure.face'; default all)")
+    surface: str | list[str] | None = Field(None, description="file: probe surfaces to use ('structure.face', or "
+                                            "a structure name for all its faces; default all)")
     heights: list[float] | None = Field(None, description="CSV: height of each pressure column above the base "
                                         "of the loaded face [m]")
     two_d: bool = Field(False, description="file: the pressures are 2-D (per metre of width), applied uniformly "

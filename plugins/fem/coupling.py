@@ -18,8 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from .explicit import LoadSet
-from .loads import (FaceFrame, cch_pressure, column, embed3, fe_face_frame, map_points, pressure_pattern,
-                    triangular_pulse)
+from .loads import FaceFrame, cch_pressure, column, embed3, fe_face_frame, map_points, pressure_pattern
 
 
 @dataclass
@@ -65,6 +64,8 @@ def probe_columns(model, fe_face: str, pr: Probes, scale: float = 1.0, layers: i
     c1 = 0.5 * (fr.extent1[0] + fr.extent1[1])
     local = pr.frame.to_local(pr.position)                   # (P, 2) fluid in-face coordinates
     cols, out_frac, total = [], 0.0, 0.0
+    if layers and abs(fr.n[2]) > 0.5:
+        layers = None             # horizontal bands only make sense on walls: a roof keeps its probes
     if layers:
         top = pr.frame.extent2[1]
         edges = np.linspace(0.0, top, layers + 1)
@@ -157,23 +158,28 @@ def design_patterns(model, faces, design) -> list[tuple[str, np.ndarray, float]]
 
 # ---------------------------------------------------------------- sources
 def probes_from_dataset(ds, surfaces: list[str] | None, two_d: bool | None = None) -> dict[str, Probes]:
-    """Probes per surface from a results dataset (pressure, probe_position, ...)."""
+    """Probes per surface from a results dataset (pressure, probe_position, ...).
+
+    ``surfaces``: 'structure.face' names, or structure names meaning all their faces
+    (None: every surface in the dataset)."""
     surf = np.asarray(ds["probe_surface"].values).astype(str)
     pos = embed3(np.asarray(ds["probe_position"].values, float))
-    axes = [str(a) for a in ds["probe_position"]["axis"].values] if "axis" in ds["probe_position"].coords else []
     is2d = (ds["probe_position"].shape[1] == 2) if two_d is None else two_d
     nrm = embed3(np.asarray(ds["probe_normal"].values, float)) if "probe_normal" in ds else None
     trib = np.asarray(ds["probe_tributary"].values, float)
     p = np.asarray(ds["pressure"].transpose("time", "probe").values, float)
     t = np.asarray(ds["time"].values, float)
+    have = sorted(set(surf) - {""})
+    wanted = []
+    for s in surfaces or have:
+        wanted += [s] if "." in s else [h for h in have if h.split(".", 1)[0] == s]
     out = {}
-    for s in (surfaces or sorted(set(surf) - {""})):
+    for s in wanted:
         sel = np.nonzero(surf == s)[0]
         if not len(sel):
             raise KeyError(f"no probes on surface '{s}' (have {sorted(set(surf) - {''})})")
         n = nrm[sel].mean(axis=0) if nrm is not None else np.array([-1.0, 0, 0])
         out[s] = Probes(t, np.nan_to_num(p[:, sel]), pos[sel], np.broadcast_to(n, (len(sel), 3)), trib[sel], is2d)
-    del axes
     return out
 
 

@@ -23,7 +23,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from .assembly import Model, add_element_forces, internal_force
 
@@ -113,6 +113,61 @@ def advance(nsteps, t, dt, u, vh, vh_prev, fext, fint, work, Ks, ds, Kb, db, min
         work += w
         add_element_forces(Ks, ds, arg, fint)
         add_element_forces(Kb, db, arg, fint)
+        for i in range(ndof):
+            vh_prev[i] = vh[i]
+            vh[i] = c1 * vh[i] + c2 * minv[i] * (fext[i] - fint[i])
+    return t, work
+
+
+@njit(cache=True, fastmath=True, parallel=True)
+def _element_forces_threads(K, dofs, u, buf):
+    """buf[e] = K_e u_e for every element, in parallel (no scatter: no races)."""
+    ne, n = dofs.shape
+    for e in prange(ne):
+        for i in range(n):
+            s = 0.0
+            for j in range(n):
+                s += K[e, i, j] * u[dofs[e, j]]
+            buf[e, i] = s
+
+
+@njit(cache=True, fastmath=True)
+def _scatter(dofs, buf, f):
+    ne, n = dofs.shape
+    for e in range(ne):
+        for i in range(n):
+            f[dofs[e, i]] += buf[e, i]
+
+
+@njit(cache=True, fastmath=True)
+def advance_threads(nsteps, t, dt, u, vh, vh_prev, fext, fint, work, Ks, ds, Kb, db, minv, alpha, beta,
+                    times, values, gptr, gidx, gval, bufs, bufb):
+    """:func:`advance` with the element forces computed on numba's threads (``bufs``,
+    ``bufb``: (ne, 24) and (nb, 12) scratch); the scatter stays serial, so the result is
+    the serial one to round-off."""
+    ndof = u.size
+    c1 = (1.0 - 0.5 * alpha * dt) / (1.0 + 0.5 * alpha * dt)
+    c2 = dt / (1.0 + 0.5 * alpha * dt)
+    fnew = np.empty(ndof)
+    arg = np.empty(ndof)
+    for _ in range(nsteps):
+        t += dt
+        _load_vector(t, times, values, gptr, gidx, gval, fnew)
+        w = 0.0
+        for i in range(ndof):
+            du = dt * vh[i]
+            u[i] += du
+            w += 0.5 * (fext[i] + fnew[i]) * du
+            fext[i] = fnew[i]
+            arg[i] = u[i] + beta * vh[i]
+            fint[i] = 0.0
+        work += w
+        if ds.shape[0]:
+            _element_forces_threads(Ks, ds, arg, bufs)
+            _scatter(ds, bufs, fint)
+        if db.shape[0]:
+            _element_forces_threads(Kb, db, arg, bufb)
+            _scatter(db, bufb, fint)
         for i in range(ndof):
             vh_prev[i] = vh[i]
             vh[i] = c1 * vh[i] + c2 * minv[i] * (fext[i] - fint[i])

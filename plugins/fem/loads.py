@@ -17,7 +17,6 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from .assembly import Model
-from .shell import GP
 
 Z = np.array([0.0, 0.0, 1.0])
 

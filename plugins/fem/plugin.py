@@ -93,7 +93,7 @@ class FEMPlugin(Plugin):
                                 safety=opts.safety, power_iters=opts.power_iterations,
                                 output_nodes=self._out_nodes(resp, model, opts), stresses=opts.stresses,
                                 progress=lambda d, tot: ctx.progress(d, tot, f"t = {d:.4g} s"),
-                                stop=ctx.stop_requested, log=log, bound=opts.dt_bound)
+                                stop=ctx.stop_requested, log=log, bound=opts.dt_bound, threads=ctx.threads)
             self._transient_vars(ds, model, res, opts)
             attrs.update(n_steps=res.n_steps, status=res.status, dt=res.dt, load=loading.description,
                          dt_critical_element=res.steps_info["dt_element"],
@@ -165,7 +165,8 @@ class FEMPlugin(Plugin):
         else:
             with xr.open_dataset(path, engine="netcdf4") as fds:
                 fds = fds.load()
-            probes = probes_from_dataset(fds, [ld.surface] if ld.surface else None, True if ld.two_d else None)
+            surf = [ld.surface] if isinstance(ld.surface, str) else ld.surface
+            probes = probes_from_dataset(fds, surf, True if ld.two_d else None)
             by_fe = {}
             for s, pr in probes.items():
                 pr.frame = frame_for(pr, None, ld.anchor)

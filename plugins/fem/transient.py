@@ -12,7 +12,7 @@ import numpy as np
 
 from .assembly import Model, element_strains, internal_force
 from .beam import beam_stress_extremes
-from .explicit import LoadSet, advance, critical_step
+from .explicit import LoadSet, advance, advance_threads, critical_step
 from .shell import principal_max
 
 log_ = logging.getLogger("tsunamicase.fem")
@@ -84,8 +84,10 @@ def run_transient(model: Model, load: LoadSet, duration: float, output_interval:
                   alpha: float = 0.0, beta: float = 0.0, safety: float = 0.9, guard: bool = True,
                   power_iters: int = 300, output_nodes: np.ndarray | None = None, stresses: bool = True,
                   progress=None, stop=None, log=None, blowup: float | None = None,
-                  bound: str = "element") -> TransientResult:
-    """Integrate from rest over ``duration`` [s], recording every ``output_interval`` [s]."""
+                  bound: str = "element", threads: int | None = None) -> TransientResult:
+    """Integrate from rest over ``duration`` [s], recording every ``output_interval`` [s].
+
+    ``threads`` > 1 computes the element forces on that many numba threads."""
     log = log or log_
     t_wall = _time.perf_counter()
     step, info = choose_step(model, dt, alpha, beta, safety, guard, power_iters, log, bound)
@@ -135,10 +137,20 @@ def run_transient(model: Model, load: LoadSet, duration: float, output_interval:
     t, work = 0.0, 0.0
     record(0, 0.0, 0.0)
     status, message, done = "completed", "", 0
+    if threads is not None and threads > 1:
+        import numba
+
+        numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
+        bufs, bufb = np.zeros((ns, 24)), np.zeros((nb, 12))
+
+        def kernel(*a):
+            return advance_threads(*a, bufs, bufb)
+    else:
+        kernel = advance
     for k in range(1, nt):
-        t_new, work = advance(n_sub, t, step, u, vh, vh_prev, fext, fint, work, model.Ks, model.dofs_s, model.Kb,
-                              model.dofs_b, minv, alpha, beta, load.times, load.values, load.gptr, load.gidx,
-                              load.gval)
+        t_new, work = kernel(n_sub, t, step, u, vh, vh_prev, fext, fint, work, model.Ks, model.dofs_s, model.Kb,
+                             model.dofs_b, minv, alpha, beta, load.times, load.values, load.gptr, load.gidx,
+                             load.gval)
         t = k * output_interval
         umax = float(np.abs(u).max()) if ndof else 0.0
         if not np.isfinite(umax) or umax > blowup:

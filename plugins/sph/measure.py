@@ -88,15 +88,17 @@ class Measurements:
             near_bed = pos[:, -1] - self.scene.bed_z(pos[:, 0]) < 2.0 * self.scene.dp
             xs = pos[near_bed, ax] * self.front_sign
             out["front_position"] = np.array(self.front_sign * xs.max() if xs.size else np.nan)
-        outside = np.zeros(len(pos), bool)
-        for d in range(self.dim):
+        through = pos[:, -1] < tank_lo[-1]
+        for d in range(self.dim - 1):
             if d == g.periodic_axis:
                 continue
-            outside |= (pos[:, d] < tank_lo[d]) | (pos[:, d] > tank_hi[d])
+            through |= (pos[:, d] < tank_lo[d]) | (pos[:, d] > tank_hi[d])
+        outside = through | (pos[:, -1] > tank_hi[-1])
         out["mass"] = np.array(m[~outside].sum())
         out["kinetic_energy"] = np.array(0.5 * (m * (vel ** 2).sum(1)).sum())
         out["potential_energy"] = np.array((m * self.scene.g * pos[:, -1]).sum())
         out["density_deviation_max"] = np.array(np.abs(state.rho[fl] / self.scene.rho0 - 1.0).max()
                                                 if fl.any() else 0.0)
         out["n_outside"] = np.array(int(outside.sum()))
+        out["n_through_walls"] = np.array(int(through.sum()))
         return out

@@ -116,3 +116,25 @@ def test_grid_and_selections():
     assert m.n_beams > 0 and len(m.face_elements("front")) == m.n_shells // 2
     box = select_nodes(m.nodes, {"y": [0.0, 0.0]}, {})
     assert np.allclose(m.nodes[box, 1], 0.0)
+
+
+def test_threaded_advance_matches_serial():
+    from tsunamicase_fem.explicit import advance_threads
+
+    mod = _plate(nx=6, ny=5)
+    f = np.zeros(mod.ndof)
+    f[2::6] = 1.0
+    f[mod.fixed] = 0.0
+    ls = LoadSet.from_columns([0.0, 1.0], [[1.0], [2.0]], [(np.nonzero(f)[0], f[f != 0])])
+    minv = np.where(mod.fixed, 0.0, 1.0 / mod.mass)
+    out = []
+    for threaded in (False, True):
+        u, vh, vp, fi = np.zeros(mod.ndof), 0.5 * 2e-6 * minv * f, np.zeros(mod.ndof), np.zeros(mod.ndof)
+        args = (150, 0.0, 2e-6, u, vh, vp, f.copy(), fi, 0.0, mod.Ks, mod.dofs_s, mod.Kb, mod.dofs_b, minv, 10.0,
+                0.0, ls.times, ls.values, ls.gptr, ls.gidx, ls.gval)
+        if threaded:
+            advance_threads(*args, np.zeros((len(mod.Ks), 24)), np.zeros((0, 12)))
+        else:
+            advance(*args)
+        out.append(u)
+    assert np.allclose(out[0], out[1], rtol=1e-12, atol=1e-14 * np.abs(out[0]).max())

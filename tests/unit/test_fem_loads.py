@@ -147,3 +147,16 @@ def test_house_faces_frames_and_pulse():
     d, v = column(*pressure_pattern(mod, m.face_elements("front")))
     F, _ = resultant(d, v, m.nodes)
     assert np.isclose(F[0], 0.9 * 0.9)
+
+
+def test_csv_pressure_history(tmp_path):
+    from tsunamicase_fem.coupling import probes_from_csv
+
+    path = tmp_path / "p.csv"
+    path.write_text("# digitised wall pressures\ntime,p1,p2,p3\n0.0,0,0,0\n0.1,300,200,100\n0.2,0,0,0\n")
+    pr = probes_from_csv(path, [0.1, 0.3, 0.5])
+    assert np.allclose(pr.tributary, 0.2) and pr.two_d and pr.pressure.shape == (3, 3)
+    mod = _wall(nx=6, ny=6, W=1.2, H=0.6)
+    lo = fluid_loading(mod, {"front": pr})
+    F, _ = resultant(np.arange(mod.ndof), lo.loads.force(0.1, mod.ndof), mod.mesh.nodes)
+    assert np.isclose(F[0], (300 + 200 + 100) * 0.2 * 1.2, rtol=1e-10) and lo.duration == 0.2

@@ -92,7 +92,8 @@ def test_fluid_2d_pressures_load_a_stud_wall(tmp_path):
     p = 1e4 * (1 + t[:, None] * 100) * np.exp(-z[None])
     fluid = xr.Dataset(
         {"pressure": (("time", "probe"), p), "probe_position": (("probe", "axis"), np.c_[np.full(12, 2.0), z]),
-         "probe_tributary": (("probe",), np.full(12, 0.05)), "probe_normal": (("probe", "axis"), np.tile([-1.0, 0], (12, 1))),
+         "probe_tributary": (("probe",), np.full(12, 0.05)),
+         "probe_normal": (("probe", "axis"), np.tile([-1.0, 0], (12, 1))),
          "probe_surface": (("probe",), np.array(["w.front"] * 12))},
         coords={"time": t, "axis": ["x", "z"]})
     ds = FEMPlugin().run(_scene(resp, dim=2, faces={"front": face}, name="w", out=0.001),
@@ -143,3 +144,26 @@ def test_schema_rejects_incomplete_responses():
         FemOptions(dt=-1.0)
     r = _plate(faces=["front"], modes=2)
     assert r.needs_fluid() and r.wants_modes() and r.loaded_faces() == ["front"]
+
+
+def test_file_source_selects_a_structure_and_applies_the_force(tmp_path):
+    """A results file with the cube's front and a tank wall: 'surface: cube' takes the cube's faces."""
+    y, z = np.meshgrid((np.arange(4) + 0.5) * 0.1, (np.arange(3) + 0.5) * 0.1, indexing="ij")
+    pos = np.c_[np.full(12, 2.0), y.ravel(), z.ravel()]
+    pos = np.vstack([pos, [[5.0, 0.2, 0.1]]])
+    t = np.array([0.0, 0.01])
+    p = np.vstack([np.full(13, 100.0), np.full(13, 300.0)])
+    surf = np.array(["cube.front"] * 12 + ["tank.xmax"])
+    normal = np.vstack([np.tile([-1.0, 0, 0], (12, 1)), [[-1.0, 0, 0]]])
+    ds_in = xr.Dataset({"pressure": (("time", "probe"), p), "probe_position": (("probe", "axis"), pos),
+                        "probe_tributary": (("probe",), np.full(13, 0.01)),
+                        "probe_normal": (("probe", "axis"), normal), "probe_surface": (("probe",), surf)},
+                       coords={"time": t, "axis": ["x", "y", "z"]})
+    path = tmp_path / "sph.nc"
+    write_dataset(ds_in, path)
+    resp = _plate(plate={"width": 0.4, "height": 0.3, "thickness": 0.004, "material": "steel"},
+                  load={"source": "file", "path": str(path), "surface": "cube"})
+    ds = FEMPlugin().run(_scene(resp, out=0.005, t_end=1.0), frozenset({"structure.response"}), {},
+                         _ctx(tmp_path, power_iterations=20))
+    assert np.isclose(ds.attrs["duration"], 0.01)                    # the file's length
+    assert np.allclose(ds["applied_force"].values[:, 0], [12 * 0.01 * 100, 12 * 0.01 * 200, 12 * 0.01 * 300])
