@@ -3,7 +3,8 @@
 # bottom plates, double end studs on the front and back walls), pinned along the base.
 # Transient load: the 3-D SPH face pressures of the cube case (cases/cube_bore_3d.yaml, 0 deg;
 # run it first), scaled x3 by Froude similarity (lengths x3, pressures x3, times x sqrt 3) and
-# averaged over 10 horizontal layers per wall face (the roof keeps its panels), for 2.6 s.
+# averaged over 10 horizontal layers per wall face (the roof keeps its panels), for 2.6 s from
+# 0.2 s before the force first exceeds 2 % of its peak.
 # Quasi-static comparison: the CCH load 4.5 rho g h^2 b on the front wall for bore heights
 # 0.60 m (H/h0 = 0.3) and 0.96 m (H/h0 = 0.5), prototype scale.
 # About 11 min of explicit steps at the default mesh (12 200 elements, dt 1.5e-5 s).
@@ -42,7 +43,9 @@ structures:
         surface: cube                 # every face of the scene's structure 'cube' (front, back, left, right, top)
         scale: 3.0
         layers: 10
+        auto_start: 0.2               # start 0.2 s (prototype) before the bore reaches the house
         fe_faces: [front]
+      duration: 2.6
       quasi_static:
         code: cch
         bore_heights: [0.60, 0.96]

@@ -4,7 +4,8 @@
 # 13 mm plywood on the seaward face, modelled as fully tied to the frame (rigid offsets).
 # Supported at both sides (steel plates on the flume walls): pinned side edges; bottom free.
 # Load: the 2-D SPH wall pressures of cases/linton_wall_2d.yaml (run it first), per metre of
-# width, applied uniformly across the 3.58 m width, averaged over 24 layers as in the study.
+# width, applied uniformly across the 3.58 m width, averaged over 24 layers as in the study;
+# the 20 s analysis starts 0.5 s before the wall force first exceeds 2 % of its peak.
 # The study meshed 0.02 m in the loaded zone over 20 s; the default here is 0.1 m, about 12 min
 # of explicit steps on one core (1.5e6 steps of 1500 elements). Finer element heights in the
 # loaded zone: --set structures.0.response.mesh.loaded_size=0.02 (with loaded_below: 0.8 m);
@@ -42,4 +43,6 @@ structures:
         surface: wall.front
         two_d: true
         layers: 24
+        auto_start: 0.5               # start 0.5 s before the bore reaches the wall
         fe_faces: [front]
+      duration: 20.0

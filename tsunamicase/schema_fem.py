@@ -173,6 +173,9 @@ class ResponseLoad(_Strict):
     two_d: bool = Field(False, description="file: the pressures are 2-D (per metre of width), applied uniformly "
                         "across the FE face")
     time_shift: float = Field(0.0, description="subtract this from the fluid time before scaling [s]")
+    auto_start: float | None = Field(None, ge=0, description="start the analysis this long before the applied "
+                                     "force first exceeds 2 % of its peak, skipping the bore's approach [s, FE "
+                                     "time]")
     pulse: Pulse | None = Field(None, description="source 'pulse': the pressure pulse on fe_faces")
     pressure: float | None = Field(None, description="source 'step': pressure applied at t = 0 and held [Pa]")
     design_code: DesignLoad | None = Field(None, description="source 'design_code': the static load")

@@ -107,8 +107,11 @@ def _column(model, el, pts, force_each, with_score=False):
 
 
 def fluid_loading(model, pr_by_face: dict[str, Probes], scale: float = 1.0, layers: int | None = None,
-                  time_shift: float = 0.0, log=None) -> Loading:
-    """LoadSet from fluid pressures on several faces (FE face name -> probes)."""
+                  time_shift: float = 0.0, log=None, auto_start: float | None = None) -> Loading:
+    """LoadSet from fluid pressures on several faces (FE face name -> probes).
+
+    ``auto_start`` [s, FE time]: start the analysis that long before the total applied
+    force first exceeds 2 % of its peak (the quiet approach of the bore is skipped)."""
     cols, hist, times, info = [], [], None, {}
     for fe_face, pr in pr_by_face.items():
         c, W, inf = probe_columns(model, fe_face, pr, scale, layers)
@@ -123,6 +126,17 @@ def fluid_loading(model, pr_by_face: dict[str, Probes], scale: float = 1.0, laye
             log.warning("fem: %.1f %% of the load on face '%s' falls outside the FE face (clipped, moment kept)",
                         100 * inf["outside_fraction"], fe_face)
     values = np.concatenate(hist, axis=1)
+    if auto_start is not None:
+        g = np.array([[np.sum(v[d % 6 == a]) for a in range(3)] for d, v in cols])    # (P, 3) force per unit h
+        F = np.linalg.norm(values @ g, axis=1)
+        if F.max() > 0:
+            first = int(np.argmax(F > 0.02 * F.max()))
+            shift = times[first] - auto_start
+            times = times - shift
+            info["auto_start_shift_s"] = float(shift)
+            if log is not None:
+                log.info("fem: the load starts at %.4g s (FE time of the data): analysis from %.4g s", times[first]
+                         + shift, shift)
     keep = times >= 0.0
     if not keep.all() and keep.any():
         first = np.argmax(keep)

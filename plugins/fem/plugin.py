@@ -151,7 +151,7 @@ class FEMPlugin(Plugin):
                 pr = probes[s]
                 pr.frame = frame_for(pr, st.faces.get(f) if getattr(st, "faces", None) else None, ld.anchor)
                 by_fe[ld.face_map.get(f, f)] = pr
-            return fluid_loading(model, by_fe, ld.scale, ld.layers, ld.time_shift, log)
+            return fluid_loading(model, by_fe, ld.scale, ld.layers, ld.time_shift, log, ld.auto_start)
         path = Path(ld.path)
         if base_dir is not None and not path.is_absolute():
             path = Path(base_dir) / path
@@ -172,7 +172,7 @@ class FEMPlugin(Plugin):
                 pr.frame = frame_for(pr, None, ld.anchor)
                 face = s.split(".", 1)[-1]
                 by_fe[ld.face_map.get(face, face if len(probes) > 1 else ld.fe_faces[0])] = pr
-        return fluid_loading(model, by_fe, ld.scale, ld.layers, ld.time_shift, log)
+        return fluid_loading(model, by_fe, ld.scale, ld.layers, ld.time_shift, log, ld.auto_start)
 
     @staticmethod
     def _out_nodes(resp, model, opts):

@@ -160,3 +160,17 @@ def test_csv_pressure_history(tmp_path):
     lo = fluid_loading(mod, {"front": pr})
     F, _ = resultant(np.arange(mod.ndof), lo.loads.force(0.1, mod.ndof), mod.mesh.nodes)
     assert np.isclose(F[0], (300 + 200 + 100) * 0.2 * 1.2, rtol=1e-10) and lo.duration == 0.2
+
+
+def test_auto_start_skips_the_quiet_approach():
+    mod = _wall(nx=4, ny=4, W=1.0, H=0.4)
+    t = np.round(np.arange(0.0, 2.01, 0.1), 10)
+    p = np.where(t[:, None] >= 1.0, 1000.0, 0.0) * np.ones((1, 4))
+    z = (np.arange(4) + 0.5) * 0.1
+    pr = Probes(t, p, np.c_[np.zeros(4), np.zeros(4), z], np.tile([-1.0, 0, 0], (4, 1)), np.full(4, 0.1), True)
+    pr.frame = frame_for(pr)
+    lo = fluid_loading(mod, {"front": pr}, auto_start=0.2)
+    assert np.isclose(lo.info["auto_start_shift_s"], 0.8)
+    assert np.isclose(lo.duration, 1.2)
+    F = [resultant(np.arange(mod.ndof), lo.loads.force(tt, mod.ndof), mod.mesh.nodes)[0][0] for tt in (0.0, 0.1, 0.2)]
+    assert np.allclose(F, [0.0, 0.0, 1000 * 0.4 * 1.0])

@@ -153,3 +153,35 @@ def test_make_integrator_rejects_unknown():
     ev = make_evaluator(grid, h=0.014, c0=10.0)
     with pytest.raises(ValueError):
         make_integrator("rk4", ev, h=0.014, c0=10.0)
+
+
+def test_periodic_still_layer_stays_at_rest():
+    """A still water layer over a DBC bed, periodic along x: positions wrap, nothing moves."""
+    L, H, dp = 0.2, 0.1, 0.01
+    nx, nz = round(L / dp), round(H / dp)
+    x, z = np.meshgrid((np.arange(nx) + 0.5) * dp, (np.arange(nz) + 0.5) * dp, indexing="ij")
+    xb, zb = np.meshgrid((np.arange(nx) + 0.5) * dp, -(np.arange(3) + 0.5) * dp, indexing="ij")
+    pos = np.r_[np.c_[x.ravel(), z.ravel()], np.c_[xb.ravel(), zb.ravel()]]
+    kind = np.r_[np.zeros(x.size, np.int8), np.ones(xb.size, np.int8)]
+    c0 = 10.0 * math.sqrt(G * H)
+    rho = hydrostatic_density(np.clip(H - pos[:, 1], 0, None), RHO0, c0, G)
+    st = ParticleState(pos, np.zeros_like(pos), rho, np.full(len(pos), RHO0 * dp * dp), kind,
+                       extra={"id": np.arange(len(pos))})
+    x0 = pos[:, 0].copy()
+    h = math.sqrt(2) * dp
+    grid = CellGrid([0.0, -4 * dp], [L, 2 * H], h, periodic_axis=0, period=L)
+    ev = make_evaluator(grid, h=h, c0=c0, gravity=G, alpha=0.01)
+    integ = make_integrator("symplectic", ev, h=h, c0=c0)
+    u = 0.3
+    st.vel[kind == 0, 0] = u               # a uniform drift: must wrap around, not pile up
+    for _ in range(300):
+        integ.step(st)
+    fl = st.kind == 0
+    assert np.all(np.isfinite(st.pos)) and st.pos[:, 0].min() >= 0 and st.pos[:, 0].max() < L
+    assert st.t * u > 0.1 * L
+    wrapped = st.pos[fl, 0] < x0[st.extra["id"][fl]] - L / 2
+    assert wrapped.sum() > 0.05 * fl.sum()
+    assert np.abs(st.vel[fl, 0] - u).max() < 0.1 * u
+    assert np.abs(st.vel[fl, 1]).max() < 0.05 * u
+    # the layer keeps its thickness: no particle escaped upward or through the bed
+    assert st.pos[fl, 1].min() > 0 and st.pos[fl, 1].max() < H + dp
