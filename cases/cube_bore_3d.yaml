@@ -25,11 +25,13 @@
 #   B1 / U1, beside the simulated front-face force.
 #
 # Settings:
-#   CI (smoke test): --set resolution.dp=0.2 --set time.end=0.1 (h0/dp = 5, ~2.8k fluid particles;
+#   CI (smoke test): --set resolution.dp=0.2 --set time.end=0.1 (h0/dp = 5, ~2.5k fluid particles;
 #     validate warns that dp is coarser than a tenth of the cube: expected at this spacing).
-#   Full resolution (the thesis): dp = 0.05 m (L/20, ~180k fluid particles at aisle D, ~300k at
-#     2D), time.end = 12 s (the H/h0 = 0.5 bore reaches the cube near 4.5 s; H/h0 = 0.1 is a longer
-#     wave: its crest leaves the paddle at 6.4 s).
+#   Full resolution (the thesis): dp = 0.05 m (L/20; 160,200 fluid and 383,216 boundary particles at
+#     aisle D, ~267k fluid at 2D; the 5 m tall walls hold most of the boundary particles:
+#     --set domain.tank.max.2=2.5 leaves 224k if the splash stays below 2.5 m), time.end = 12 s
+#     (the H/h0 = 0.5 bore reaches the cube near 4.5 s; H/h0 = 0.1 is a longer wave: its crest
+#     leaves the paddle at 6.4 s).
 schema_version: 1
 name: cube_bore_3d
 description: Bore on a cube, orientation study (thesis case 3)

@@ -20,7 +20,7 @@
 #   probe_normal and probe_tributary in sph.nc.
 #
 # Settings:
-#   CI (smoke test): --set resolution.dp=0.2 --set time.end=0.1 (h0/dp = 3, ~12k fluid particles;
+#   CI (smoke test): --set resolution.dp=0.2 --set time.end=0.1 (h0/dp = 3, ~11k fluid particles;
 #     validate warns that dp is coarser than a tenth of the cylinder: expected at this spacing).
 #   Full resolution (the thesis): dp = 0.02 m, time.end = 8 s (the crest leaves the paddle at
 #     1.3 s and passes the cylinder near 4.3 s; the wave reflected from the far wall returns near 8 s).

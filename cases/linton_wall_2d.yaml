@@ -32,8 +32,9 @@
 #
 # Settings:
 #   CI (smoke test): --set resolution.dp=0.1 --set time.end=0.1 (h0/dp = 23, ~3.9k fluid particles).
-#   Full resolution (the thesis): dp = 0.02 m (97,400 water particles), time.end = 25 s (the crest
-#   leaves the paddle at 6.9 s and the bore reaches the wall near 17 s; the FE load used 20 s).
+#   Full resolution (the thesis): dp = 0.02 m (97,494 fluid particles here; the thesis 97,400),
+#   time.end = 25 s (the crest leaves the paddle at 6.9 s and the bore reaches the wall near 17 s;
+#   the FE load used 20 s).
 schema_version: 1
 name: linton_wall_2d
 description: Solitary wave, bore and vertical wall (Linton et al. 2013 flume, thesis case 2)

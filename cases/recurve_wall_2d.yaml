@@ -10,8 +10,9 @@
 #   - The toe stands 2.0 m above the sea bed; the 1:6.6 slope runs from x = -13.2 m (z = 0) to the
 #     toe (0, 2.0). The water level is 4.5 m above the toe: still water z = 6.5 m, so the paddle
 #     works in 6.5 m of water (4.5 m over the sea bed would be too shallow: H = 4.5 m, T = 7 s
-#     exceeds Miche's limit 3.5 m there). With the paddle 45 m from the toe the water area is about
-#     310 m2, close to the thesis' 502,083 particles x 98 % x dp^2 = 308 m2 at dp = 0.025 m.
+#     exceeds Miche's limit 3.5 m there). With the paddle 45 m from the toe the water area is
+#     298 m2 (~477k particles at dp = 0.025 m), close to the thesis' 502,083 particles x 98 % water
+#     = 492k.
 #   - Section (the profile polyline, the solid behind/below it), points as indexed in 'faces':
 #       0-1   toe: vertical, 0.6 m (z 2.0-2.6)
 #       1-2   sloping apron 1:2.5, 3 m long (to z 3.8)
@@ -31,16 +32,17 @@
 # Waves: regular piston waves H = 4.5 m, T = 7 s (Biesel transfer; stroke 5.65 m, the paddle swings
 #   2.83 m either side of x0; Galvin's H/S = kh gives 0.80); ramp-up 2 periods.
 #   T = 10 s variant: --set wave.regular_piston.period=10 (stroke 8.43 m).
-#   Paddle 50 m / 75 m from the toe: --set wave.regular_piston.x0=-50 (fits as is) or
+#   Paddle 50 m / 75 m from the toe: --set wave.regular_piston.x0=-50 (the tank starts at -56 m, room
+#     for the backward swing of either period), or
 #     --set wave.regular_piston.x0=-75 --set domain.tank.min.0=-81 --set bathymetry.profile.0=[-81,0.0]
-#   (validate checks the forward stroke against the tank end; keep x0 - stroke/2 - 4 dp inside the
-#   tank start yourself: the backward swing is not checked).
+#   (validate checks the forward swing against the tank end only: keep x0 - stroke/2 - 4 dp inside
+#   the tank start yourself; the backward swing is not checked).
 #
 # Settings:
 #   CI (smoke test): --set resolution.dp=0.25 --set time.end=0.1 (~5k fluid particles; the toe and
 #     lip details are below that spacing).
-#   Full resolution (the thesis): dp = 0.025 m (~500k particles), time.end = 60 s (the thesis ran
-#     30 s to 100 s of physical time).
+#   Full resolution (the thesis): dp = 0.025 m (476,768 fluid + 15,921 boundary particles here; the
+#     thesis 502,083), time.end = 60 s (the thesis ran 30 s to 100 s of physical time).
 schema_version: 1
 name: recurve_wall_2d
 description: Regular storm waves on a recurve seawall (Anchorsholme, thesis case 6)
@@ -48,9 +50,9 @@ dimension: 2
 resolution: {dp: 0.025}
 time: {end: 60.0, output_interval: 0.01}
 fluid: {density: 1000.0, gravity: 9.81}
-domain: {tank: {min: [-50.0, 0.0], max: [25.4, 16.0]}}
+domain: {tank: {min: [-56.0, 0.0], max: [25.4, 16.0]}}
 bathymetry:
-  profile: [[-50.0, 0.0], [-13.2, 0.0], [0.0, 2.0], [25.4, 2.0]]
+  profile: [[-56.0, 0.0], [-13.2, 0.0], [0.0, 2.0], [25.4, 2.0]]
 water:
   - still: {level: 6.5}
 wave:

@@ -27,7 +27,7 @@
 #   CI (smoke test, tests/regression/test_study_cases.py): --set resolution.dp=0.05 --set time.end=0.1
 #     (d/dp = 6, ~1.3k fluid particles; seconds).
 #   Verification / full resolution (our choice; the thesis has no run-up study): dp = 0.005 m
-#     (d/60, ~135k fluid particles), time.end = 25 s (maximum run-up near t ~ 17-18 s for
+#     (d/60, 132,270 fluid particles), time.end = 25 s (maximum run-up near t ~ 17-18 s for
 #     H/d = 0.0185, ~11 s for H/d = 0.3). The non-breaking wave is only ~1 dp high at dp = 0.005:
 #     H/d = 0.0185 needs dp <= 0.0025 (~540k particles) to carry H over several particles.
 schema_version: 1

@@ -21,9 +21,10 @@
 #   same three places; offshore gauges H1-H7 as in case 3.
 #
 # Settings:
-#   CI (smoke test): --set resolution.dp=0.2 --set time.end=0.1 (~5.6k fluid particles; validate
+#   CI (smoke test): --set resolution.dp=0.2 --set time.end=0.1 (~5k fluid particles; validate
 #     warns that dp is coarser than a tenth of a cube: expected at this spacing).
-#   Full resolution (as case 3 in the thesis): dp = 0.05 m (~360k fluid particles), time.end = 8 s.
+#   Full resolution (as case 3 in the thesis): dp = 0.05 m (320,400 fluid and 585,456 boundary
+#     particles), time.end = 8 s.
 schema_version: 1
 name: shielding_3d
 description: Three cubes, shielding and focusing (thesis case 5)

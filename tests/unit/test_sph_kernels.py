@@ -469,3 +469,21 @@ def test_elevation_of_a_still_lattice(dim):
     assert out[0] == pytest.approx(H, abs=0.1 * dp)
     assert out[1] == pytest.approx(H, abs=0.1 * dp)
     assert out[2] == 0.0       # dry gauge: the bed
+
+
+def test_interpolator_refuses_a_grid_with_another_reach():
+    grid = CellGrid([0, 0], [1, 1], 0.05, reach=2)
+    pos = np.random.default_rng(4).uniform(0, 1, (100, 2))
+    cl = grid.build(pos)
+    pos = pos[cl.perm]
+    one, kind = np.ones(100), np.zeros(100, np.int8)
+    out = np.empty(3)
+    pts = np.full((3, 2), 0.5)
+    _, ksum, _ = make_interpolator(2, "wendland", 0.05)
+    with pytest.raises(ValueError):
+        ksum(pts, pos, one, one, kind, cl.cell_start, cl.cell_end, grid.lo, grid.inv_cell,
+             grid.ncell, out)
+    _, ksum2, _ = make_interpolator(2, "wendland", 0.05, reach=2)
+    ksum2(pts, pos, one, one, kind, cl.cell_start, cl.cell_end, grid.lo, grid.inv_cell,
+          grid.ncell, out)
+    assert np.all(out > 0)

@@ -52,6 +52,16 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
     PER = float(period) if PERIODIC else 1.0
     INV_PER = 1.0 / PER
 
+    REACH = int(reach)
+    SUPP = 2.0 * float(h)
+
+    @numba.njit(cache=False)
+    def _check_grid(inv_cell):
+        for d in range(inv_cell.shape[0]):
+            if REACH / inv_cell[d] < SUPP * (1.0 - 1e-12):
+                raise ValueError("cell size x reach < 2h: build the interpolator with the "
+                                 "grid's reach")
+
     @numba.njit(cache=False)
     def _gather(x, y, z, pos, vel, rho, press, mass, kind, segs, c, want_values, vacc):
         """Returns (S, sum P W V); adds sum v W V into vacc when want_values."""
@@ -87,6 +97,7 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
     @numba.njit(cache=False, parallel=True)
     def sample_points(points, pos, vel, rho, press, mass, kind, cell_start, cell_end, lo, inv_cell, ncell,
                       kc_limit, p_out, v_out, ksum_out):
+        _check_grid(inv_cell)
         for k in prange(points.shape[0]):
             x = points[k, 0]
             z = points[k, ZA]
@@ -108,6 +119,7 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
 
     @numba.njit(cache=False, parallel=True)
     def kernel_sum_points(points, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, out):
+        _check_grid(inv_cell)
         dummy = np.zeros(0)
         for k in prange(points.shape[0]):
             x = points[k, 0]
@@ -122,6 +134,7 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
     @numba.njit(cache=False, parallel=True)
     def elevation(gauges, z0, z1, dz, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell,
                   threshold, out):
+        _check_grid(inv_cell)
         ng = gauges.shape[0]
         nz = 1
         for g in range(ng):
