@@ -58,14 +58,40 @@ class Face:
         raise ValueError(self.kind)
 
     def distance(self, pts: np.ndarray) -> np.ndarray:
-        """Distance from points to the face's nearest sample (coarse; used to snap probes to faces)."""
-        s = self.sample(None if self.kind in ("segment", "quad", "mesh") else 1e9)
-        if self.kind == "segment":
-            return _dist_segment(pts, self.vertices[0], self.vertices[1])
+        """Distance from points to the face (exact for segments, polylines, quads, strips, cylinders)."""
+        if self.kind in ("segment", "polyline"):
+            return np.min([_dist_segment(pts, a, b) for a, b in zip(self.vertices[:-1], self.vertices[1:])], axis=0)
         if self.kind == "quad":
             return _dist_quad(pts, self.vertices, self.normal)
-        d = np.linalg.norm(pts[:, None, :] - s.points[None], axis=-1)
-        return d.min(axis=1)
+        if self.kind == "strip":
+            y0, y1 = self.extra["y"]
+            d2 = np.min([_dist_segment(pts[:, [0, 2]], a, b) for a, b in zip(self.vertices[:-1], self.vertices[1:])],
+                        axis=0)
+            dy = np.maximum(0.0, np.maximum(y0 - pts[:, 1], pts[:, 1] - y1))
+            return np.hypot(d2, dy)
+        if self.kind == "cylinder":
+            c, r, (z0, z1) = self.extra["center"], self.extra["radius"], self.extra["z"]
+            dr = np.abs(np.hypot(pts[:, 0] - c[0], pts[:, 1] - c[1]) - r)
+            dz = np.maximum(0.0, np.maximum(z0 - pts[:, 2], pts[:, 2] - z1))
+            return np.hypot(dr, dz)
+        s = self.sample(None)
+        return np.linalg.norm(pts[:, None, :] - s.points[None], axis=-1).min(axis=1)
+
+    def normal_at(self, p: np.ndarray) -> np.ndarray:
+        """Unit normal (into the fluid) at the face point nearest to ``p``."""
+        if self.normal is not None:
+            return self.normal
+        if self.kind in ("polyline", "strip"):
+            q = p if self.kind == "polyline" else p[[0, 2]]
+            d = [_dist_segment(q[None], a, b)[0] for a, b in zip(self.vertices[:-1], self.vertices[1:])]
+            n = self.extra["normals"][int(np.argmin(d))]
+            return n if self.kind == "polyline" else np.array([n[0], 0.0, n[1]])
+        if self.kind == "cylinder":
+            c = self.extra["center"]
+            v = np.array([p[0] - c[0], p[1] - c[1], 0.0])
+            return v / max(np.linalg.norm(v), 1e-300)
+        s = self.sample(None)
+        return s.normals[int(np.argmin(np.linalg.norm(s.points - p, axis=1)))]
 
 
 def _n_cells(length: float, spacing: float | None) -> int:

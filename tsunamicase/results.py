@@ -37,8 +37,8 @@ VARIABLES: dict[str, tuple[tuple[str, ...], str, str]] = {
     "potential_energy": (("time",), "J", "fluid potential energy relative to z = 0"),
     "density_deviation_max": (("time",), "1", "max abs(rho/rho0 - 1) over fluid particles"),
     "n_outside": (("time",), "1", "fluid particles outside the domain"),
-    "n_through_walls": (("time",), "1", "fluid particles beyond a tank wall or below the floor (splash above the "
-                        "open roof not counted)"),
+    "n_through_walls": (("time",), "1", "fluid particles past a tank wall or the floor by more than dp/2 (behind "
+                        "the first boundary layer); splash above the open roof not counted"),
     "dt": (("time",), "s", "time step in use at each output"),
 }
 

@@ -259,19 +259,13 @@ def _resolve(case, problems, warns) -> Scene:
         surfaces[label] = idx
 
     def snap_normal(p):
+        """The normal of the face the point lies on (within 1e-6 of the domain scale), else zero."""
         best, n = 1e-6 * max(1.0, float(np.abs(p).max())), np.zeros(dim)
         for ss in by_name.values():
             for f in ss.faces.values():
-                if f.normal is None and f.kind not in ("polyline", "strip"):
-                    continue
                 d = float(f.distance(p[None])[0])
                 if d <= best:
-                    best = d
-                    if f.normal is not None:
-                        n = f.normal
-                    else:
-                        smp = f.sample(dp)
-                        n = smp.normals[np.argmin(np.linalg.norm(smp.points - p, axis=1))]
+                    best, n = d, f.normal_at(p)
         return n
 
     for i, pr in enumerate(s.requests.pressure):

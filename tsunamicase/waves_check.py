@@ -60,6 +60,9 @@ def check_wave(wave, lo, hi, dim, problems, warns, g=9.81, base_dir=None, t_end=
     if w.stroke_limit is not None and motion.stroke > w.stroke_limit:
         problems.append((key + ".stroke_limit", f"the trajectory needs a stroke of {motion.stroke:.4g} m, more than "
                          f"the limit {w.stroke_limit} m"))
+    if lo is not None and w.x0 + motion.x.min() < lo[0]:
+        problems.append((key + ".x0", f"the paddle would swing back to x = {w.x0 + motion.x.min():.4g} m, behind the "
+                         f"tank start {lo[0]} m: move x0 forward by at least {lo[0] - w.x0 - motion.x.min():.4g} m"))
     if lo is not None and w.x0 + motion.x.max() > hi[0]:
         problems.append((key + ".x0", f"the paddle would travel to x = {w.x0 + motion.x.max():.4g} m, beyond the "
                          f"tank end {hi[0]} m"))

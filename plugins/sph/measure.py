@@ -88,12 +88,16 @@ class Measurements:
             near_bed = pos[:, -1] - self.scene.bed_z(pos[:, 0]) < 2.0 * self.scene.dp
             xs = pos[near_bed, ax] * self.front_sign
             out["front_position"] = np.array(self.front_sign * xs.max() if xs.size else np.nan)
-        through = pos[:, -1] < tank_lo[-1]
+        # outside: beyond the tank's geometric surfaces (roof included); through a wall: past the centres
+        # of the first boundary layer (half a dp behind the surface), where a DBC wall's position ends
+        half = 0.5 * self.scene.dp
+        outside = (pos[:, -1] < tank_lo[-1]) | (pos[:, -1] > tank_hi[-1])
+        through = pos[:, -1] < tank_lo[-1] - half
         for d in range(self.dim - 1):
             if d == g.periodic_axis:
                 continue
-            through |= (pos[:, d] < tank_lo[d]) | (pos[:, d] > tank_hi[d])
-        outside = through | (pos[:, -1] > tank_hi[-1])
+            outside |= (pos[:, d] < tank_lo[d]) | (pos[:, d] > tank_hi[d])
+            through |= (pos[:, d] < tank_lo[d] - half) | (pos[:, d] > tank_hi[d] + half)
         out["mass"] = np.array(m[~outside].sum())
         out["kinetic_energy"] = np.array(0.5 * (m * (vel ** 2).sum(1)).sum())
         out["potential_energy"] = np.array((m * self.scene.g * pos[:, -1]).sum())

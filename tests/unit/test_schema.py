@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 import yaml
 
@@ -147,3 +148,27 @@ def test_every_case_file_validates(cases_dir):
     assert files
     for f in files:
         resolve(load_case(f))
+
+
+def test_point_probes_snap_to_profile_and_cylinder_faces():
+    raw = {"schema_version": 1, "name": "p", "dimension": 2, "resolution": {"dp": 0.01}, "time": {"end": 1},
+           "domain": {"tank": {"min": [0, 0], "max": [3, 2]}},
+           "water": [{"still": {"level": 0.5}}],
+           "structures": [{"name": "sea", "profile": {"points": [[1, 0], [2, 1], [2.5, 1]]}}],
+           "requests": {"pressure": [{"name": "A", "at": [1.25, 0.25]}]}}
+    scene = resolve(load_text(yaml.safe_dump(raw)))
+    n = scene.probes.normal[0]
+    assert n == pytest.approx(np.array([-1.0, 1.0]) / np.sqrt(2))  # off the segment midpoint, still snapped
+    raw3 = {"schema_version": 1, "name": "c", "dimension": 3, "resolution": {"dp": 0.02}, "time": {"end": 1},
+            "domain": {"tank": {"min": [0, 0, 0], "max": [3, 2, 1]}},
+            "water": [{"block": {"min": [0, 0, 0], "max": [0.5, 2, 0.5]}}],
+            "structures": [{"name": "cyl", "cylinder": {"center": [2, 1, 0], "radius": 0.25, "height": 0.5}}],
+            "requests": {"pressure": [{"name": "C", "at": [1.75, 1.0, 0.1]}]}}
+    scene = resolve(load_text(yaml.safe_dump(raw3)))
+    assert scene.probes.normal[0] == pytest.approx([-1.0, 0.0, 0.0])
+
+
+def test_paddle_backward_swing_must_fit():
+    raw = mutate("wave", {"regular_piston": {"height": 0.05, "period": 2.0, "depth": 0.5, "x0": 0.01}})
+    probs = problems(raw)
+    assert probs[0][0] == "wave.regular_piston.x0" and "swing back" in probs[0][1]
