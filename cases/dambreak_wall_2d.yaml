@@ -12,7 +12,9 @@ dimension: 2
 resolution: {dp: 0.01}
 time: {end: 2.0, output_interval: 0.0025}
 fluid: {density: 1000.0, gravity: 9.81}
-domain: {tank: {min: [0.0, 0.0], max: [3.22, 1.0]}}
+# The tank is 2 m high: its roof is open and the run-up jet on the far wall rises above 1 m (with a
+# 1 m tank a splash particle flew over the wall and fell outside it).
+domain: {tank: {min: [0.0, 0.0], max: [3.22, 2.0]}}
 water:
   - block: {min: [0.0, 0.0], max: [1.2, 0.6]}
 requests:
