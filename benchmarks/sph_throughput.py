@@ -34,7 +34,7 @@ CASES = [
 ]
 
 
-def worker(case: str, dp: float, steps: int, repeat: int) -> dict:
+def worker(case: str, dp: float, steps: int, repeat: int, boundary: str = "dbc") -> dict:
     import numba
 
     from tsunamicase.caseio import load_case
@@ -42,7 +42,7 @@ def worker(case: str, dp: float, steps: int, repeat: int) -> dict:
     from tsunamicase.scene import resolve
     from tsunamicase_sph.driver import SPHRun
 
-    loaded = load_case(ROOT / "cases" / case, [f"resolution.dp={dp}", "requests={}"])
+    loaded = load_case(ROOT / "cases" / case, [f"resolution.dp={dp}", "requests={}", f"solver.sph.boundary={boundary}"])
     scene = resolve(loaded)
     effects = frozenset({"flow.free_surface", "flow.viscosity.artificial", "flow.density_diffusion"})
     run = SPHRun(scene, effects, loaded.spec.solver.sph.model_dump(), RunContext(out_dir=Path("/tmp/tc_bench")))
@@ -67,19 +67,21 @@ def main() -> None:
     ap.add_argument("--steps", type=int, default=100)
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--threads", default="1,2")
+    ap.add_argument("--cases", default=None, help="comma-separated indices into CASES (default all)")
     ap.add_argument("--write", type=Path, default=None, help="write the table as Markdown to this file")
+    ap.add_argument("--boundary", default="dbc", choices=["dbc", "mdbc"], help="boundary model timed")
     ap.add_argument("--worker", nargs=2, help=argparse.SUPPRESS)
     a = ap.parse_args()
     if a.worker:
-        print(json.dumps(worker(a.worker[0], float(a.worker[1]), a.steps, a.repeat)))
+        print(json.dumps(worker(a.worker[0], float(a.worker[1]), a.steps, a.repeat, a.boundary)))
         return
     rows = []
-    for label, case, dp in CASES:
+    chosen = CASES if a.cases is None else [CASES[int(i)] for i in a.cases.split(",")]
+    for label, case, dp in chosen:
         for th in [int(x) for x in a.threads.split(",")]:
             env = {**os.environ, "NUMBA_NUM_THREADS": str(th)}
-            env.setdefault("NUMBA_THREADING_LAYER", "workqueue")
             out = subprocess.run([sys.executable, __file__, "--steps", str(a.steps), "--repeat", str(a.repeat),
-                                  "--worker", case, str(dp)], capture_output=True, text=True, env=env, check=True)
+                                  "--boundary", a.boundary, "--worker", case, str(dp)], capture_output=True, text=True, env=env, check=True)
             r = json.loads(out.stdout.strip().splitlines()[-1])
             r["label"] = label
             rows.append(r)
