@@ -160,6 +160,9 @@ def make_plan(spec, plugins: dict[str, PluginInfo] | None = None, only: str | No
         if eff in FLUID_OPTION_EFFECTS and eff not in plugins.get(fluid, PluginInfo("", "", "", "", {})).provides:
             notes.append(f"{eff}: the fluid plugin '{fluid}' has no such term; left out")
             continue
+        if only is not None and eff not in plugins[only].provides:
+            notes.append(f"{eff} (asked by {why.get(eff, '?')}): not provided by {only}; left out by --only")
+            continue
         prov = provider_for(eff)
         choices[eff] = prov
         for dep in closure(plugins[prov].needs(eff) + list(EFFECTS[eff].depends)):

@@ -26,5 +26,5 @@ def test_matches_stored_results(name, tmp_path):
     ref = read_dataset(ref_path)
     for v in KEEP:
         if v in ref:
-            np.testing.assert_allclose(ds[v].values, ref[v].values, rtol=1e-8, atol=1e-8 * float(
-                np.abs(ref[v].values).max() or 1.0), err_msg=v)
+            scale = float(np.nanmax(np.abs(ref[v].values))) or 1.0
+            np.testing.assert_allclose(ds[v].values, ref[v].values, rtol=1e-8, atol=1e-8 * scale, err_msg=v)

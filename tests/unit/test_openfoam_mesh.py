@@ -57,7 +57,8 @@ def _check_polymesh(pm: M.PolyMesh):
 
 
 def test_box_tank_blockmesh_dict():
-    sc = _scene(ROOT / "cases" / "dambreak_wall_2d.yaml", "resolution.dp=0.02", "solver.openfoam.cells_per_dp=0.6")
+    sc = _scene(ROOT / "cases" / "dambreak_wall_2d.yaml", "resolution.dp=0.02", "solver.openfoam.cells_per_dp=0.6",
+                "domain.tank.max=[3.22, 1.0]")  # the 1 m tank this size was set for
     grid = M.plan_grid(sc, 0.6)
     # break lines at the water block's edges: x = 1.2, z = 0.6
     assert any(abs(x - 1.2) < 1e-12 for x in grid.lines[0]) and any(abs(z - 0.6) < 1e-12 for z in grid.lines[2])

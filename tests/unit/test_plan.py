@@ -105,3 +105,10 @@ print(out.exit_code, 'tsunamicase_fem' in sys.modules, 'tsunamicase_openfoam' in
     assert res.stdout.split()[-3:] == ["0", "False", "False"], res.stdout + res.stderr
     plan = json.loads((tmp_path / "run" / "plan.json").read_text())
     assert [s["plugin"] for s in plan["steps"]] == ["sph"]
+
+
+def test_only_drops_what_the_plugin_does_not_provide(cases_dir):
+    loaded = load_case(cases_dir / "dambreak_wall_2d.yaml", ["requests.crosscheck=[openfoam]"])
+    plan = make_plan(loaded.spec, only="sph")
+    assert [s.plugin for s in plan.steps] == ["sph"]
+    assert any("reference.openfoam" in n and "--only" in n for n in plan.notes)

@@ -42,7 +42,10 @@ BUCHNER_P1 = "buchner_2002_dambreak_wall_pressure/trixiparticles_exp_pressure_se
 H = 0.6
 G = 9.81
 IMPULSE_TOL = 0.20
-CI_SETS = ["resolution.dp=0.02", "solver.openfoam.cells_per_dp=0.6", "time.end=1.2"]
+# measured on a 1 m high tank (the case's 2 m leaves room for SPH's run-up splash; the upper metre is
+# air that doubles the cells but not the answer before t = 1.2 s)
+TANK_1M = "domain.tank.max=[3.22, 1.0]"
+CI_SETS = ["resolution.dp=0.02", "solver.openfoam.cells_per_dp=0.6", "time.end=1.2", TANK_1M]
 
 
 @pytest.fixture(scope="module")

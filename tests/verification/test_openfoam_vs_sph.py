@@ -30,7 +30,8 @@ pytestmark = [pytest.mark.openfoam, pytest.mark.slow,
               pytest.mark.skipif(shutil.which("interFoam") is None,
                                  reason="interFoam not on PATH (apt-get install openfoam)")]
 
-SETS = ["resolution.dp=0.02", "requests.crosscheck=[openfoam]", "solver.openfoam.cells_per_dp=0.6", "time.end=1.2"]
+SETS = ["resolution.dp=0.02", "requests.crosscheck=[openfoam]", "solver.openfoam.cells_per_dp=0.6", "time.end=1.2",
+        "domain.tank.max=[3.22, 1.0]"]  # the tank these numbers were measured on
 TOL = 0.25
 
 
