@@ -161,6 +161,9 @@ def make_plan(spec, plugins: dict[str, PluginInfo] | None = None, only: str | No
             notes.append(f"{eff}: the fluid plugin '{fluid}' has no such term; left out")
             continue
         if only is not None and eff not in plugins[only].provides:
+            if eff.startswith("flow."):  # the physics of the scene itself: leaving it out would mislead
+                raise PlanError(why.get(eff, "--only"), f"effect '{eff}' ({EFFECTS[eff].description}) is not "
+                                f"provided by {only}; --only {only} cannot run this scene")
             notes.append(f"{eff} (asked by {why.get(eff, '?')}): not provided by {only}; left out by --only")
             continue
         prov = provider_for(eff)
