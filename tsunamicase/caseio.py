@@ -120,19 +120,19 @@ def apply_set(raw: dict, assignment: str) -> dict:
 
 def validate_raw(raw: dict, sets: list[str] = ()) -> tuple[CaseSpec, dict]:
     """Apply the ``--set`` overrides and validate; return the spec and the overridden raw dict."""
+    paths = []
     for s in sets:
         raw = apply_set(raw, s)
-        path = s.split("=", 1)[0].strip()
-        try:
-            CaseSpec.model_validate(raw)
-        except ValidationError as err:
-            for key, msg in validation_problems(err):
-                if msg == "unknown key" and (path == key or path.startswith(key + ".")):
-                    raise CaseError([(path, "--set: this key path does not exist in the case schema")]) from None
+        paths.append(s.split("=", 1)[0].strip())
     try:
         return CaseSpec.model_validate(raw), raw
     except ValidationError as err:
-        raise CaseError(validation_problems(err)) from None
+        problems = validation_problems(err)
+        for key, msg in problems:  # an unknown key that a --set made: name the --set path
+            for path in paths:
+                if msg == "unknown key" and (path == key or path.startswith(key + ".")):
+                    raise CaseError([(path, "--set: this key path does not exist in the case schema")]) from None
+        raise CaseError(problems) from None
 
 
 def load_case(path: str | Path, sets: list[str] = ()) -> LoadedCase:
