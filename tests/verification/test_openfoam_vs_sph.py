@@ -64,9 +64,12 @@ def test_wall_force_same_order(impulses, capsys):
     assert 0.5 < sph / of < 2.0, f"wall force: SPH {sph:.0f}, OpenFOAM {of:.0f} N s/m"
 
 
-@pytest.mark.xfail(strict=False, reason="measured -37 % to -62 % (P1) and -39 % (wall force) at dp = 0.02: SPH "
-                                        "reads low and noisy at P1 (see the module docstring)")
-@pytest.mark.parametrize("name", ["P1", "tank.xmax"])
+@pytest.mark.parametrize("name", [
+    # measured with mDBC at dp = 0.02 (2026-12-13): wall force -15 %; P1 -36 % (with DBC: -37 to -62 %
+    # at P1 and -39 % on the force). P1 stays an expected failure until SPH's first impact is fixed
+    pytest.param("P1", marks=pytest.mark.xfail(strict=True, reason="SPH reads low at P1: -36 % (docs/validation.md)")),
+    "tank.xmax",
+])
 def test_impulse_within_tolerance(impulses, name):
     sph, of = impulses[name]
     assert abs(sph / of - 1) <= TOL, f"{name}: SPH {sph:.0f}, OpenFOAM {of:.0f} ({sph / of - 1:+.0%})"
