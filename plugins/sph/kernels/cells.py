@@ -227,6 +227,38 @@ def make_cells(dim: int, periodic_axis: int | None = None, reach: int = 1):
 
 
 @memoize_factory
+def make_separation(dim: int, periodic_axis: int | None = None, period: float | None = None):
+    """``separation(x, y, z, pos, j) -> (dx, dy, dz, r2)``: the vector from particle ``j`` to the
+    point (x, y, z) (y ignored in 2-D, where dy = 0), minimum image along a periodic axis, and its
+    squared length. Inlined into the pair loops of rates, Shepard and interpolation."""
+    THREE = dim == 3
+    ZA = dim - 1
+    PERIODIC = periodic_axis is not None
+    PAX = int(periodic_axis) if PERIODIC else -1
+    PER = float(period) if PERIODIC else 1.0
+    INV_PER = 1.0 / PER
+
+    @numba.njit(cache=False, inline="always")
+    def separation(x, y, z, pos, j):
+        dx = x - pos[j, 0]
+        dz = z - pos[j, ZA]
+        dy = y - pos[j, 1] if THREE else 0.0
+        if PERIODIC:
+            if PAX == 0:
+                dx -= PER * math.floor(dx * INV_PER + 0.5)
+            elif PAX == ZA:
+                dz -= PER * math.floor(dz * INV_PER + 0.5)
+            else:
+                dy -= PER * math.floor(dy * INV_PER + 0.5)
+        r2 = dx * dx + dz * dz
+        if THREE:
+            r2 += dy * dy
+        return dx, dy, dz, r2
+
+    return separation
+
+
+@memoize_factory
 def make_wrap(axis: int, lo: float, period: float):
     """Jitted ``wrap(pos)``: in place, maps ``pos[:, axis]`` into ``[lo, lo + period)``."""
     AX = int(axis)

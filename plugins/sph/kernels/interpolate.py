@@ -32,7 +32,7 @@ import numba
 import numpy as np
 from numba import prange
 
-from .cells import make_cells
+from .cells import make_cells, make_separation
 from .smoothing import make_kernel
 from ._memo import memoize_factory
 
@@ -47,10 +47,7 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
     THREE = dim == 3
     ZA = dim - 1
     SUPP2 = (2.0 * float(h)) ** 2
-    PERIODIC = periodic_axis is not None
-    PAX = int(periodic_axis) if PERIODIC else -1
-    PER = float(period) if PERIODIC else 1.0
-    INV_PER = 1.0 / PER
+    separation = make_separation(dim, periodic_axis, period)
 
     REACH = int(reach)
     SUPP = 2.0 * float(h)
@@ -71,19 +68,7 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
             for j in range(segs[c, s, 0], segs[c, s, 1]):
                 if kind[j] != 0:
                     continue
-                dx = x - pos[j, 0]
-                dz = z - pos[j, ZA]
-                dy = y - pos[j, 1] if THREE else 0.0
-                if PERIODIC:
-                    if PAX == 0:
-                        dx -= PER * math.floor(dx * INV_PER + 0.5)
-                    elif PAX == ZA:
-                        dz -= PER * math.floor(dz * INV_PER + 0.5)
-                    else:
-                        dy -= PER * math.floor(dy * INV_PER + 0.5)
-                r2 = dx * dx + dz * dz
-                if THREE:
-                    r2 += dy * dy
+                dx, dy, dz, r2 = separation(x, y, z, pos, j)
                 if r2 >= SUPP2:
                     continue
                 wv = w_ker(math.sqrt(r2)) * mass[j] / rho[j]

@@ -47,6 +47,7 @@ import numba
 import numpy as np
 from numba import prange
 
+from .cells import make_separation
 from .eos import tait_B
 from .smoothing import make_kernel
 from ._memo import memoize_factory
@@ -120,10 +121,7 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
     T4 = T3 * (INV_GAMMA - 3.0) / 4.0
     XSPH = xsph is not None and xsph != 0.0
     EPS = float(xsph) if XSPH else 0.0
-    PERIODIC = periodic_axis is not None
-    PAX = int(periodic_axis) if PERIODIC else -1
-    PER = float(period) if PERIODIC else 1.0
-    INV_PER = 1.0 / PER
+    separation = make_separation(dim, periodic_axis, period)
 
     @numba.njit(cache=False)
     def _hydro_drho(dz):
@@ -157,19 +155,7 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
             c = slot[i]
             for s in range(nseg):
                 for j in range(segs[c, s, 0], segs[c, s, 1]):
-                    dx = xi - pos[j, 0]
-                    dz = zi - pos[j, ZA]
-                    dy = yi - pos[j, 1] if THREE else 0.0
-                    if PERIODIC:
-                        if PAX == 0:
-                            dx -= PER * math.floor(dx * INV_PER + 0.5)
-                        elif PAX == ZA:
-                            dz -= PER * math.floor(dz * INV_PER + 0.5)
-                        else:
-                            dy -= PER * math.floor(dy * INV_PER + 0.5)
-                    r2 = dx * dx + dz * dz
-                    if THREE:
-                        r2 += dy * dy
+                    dx, dy, dz, r2 = separation(xi, yi, zi, pos, j)
                     if r2 >= SUPP2 or j == i:
                         continue
                     fr = f_ker(math.sqrt(r2))
@@ -239,19 +225,7 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
                 # boundary particle: continuity from its fluid neighbours only (DBC)
                 for s in range(nseg):
                     for j in range(segs[c, s, 0], segs[c, s, 1]):
-                        dx = xi - pos[j, 0]
-                        dz = zi - pos[j, ZA]
-                        dy = yi - pos[j, 1] if THREE else 0.0
-                        if PERIODIC:
-                            if PAX == 0:
-                                dx -= PER * math.floor(dx * INV_PER + 0.5)
-                            elif PAX == ZA:
-                                dz -= PER * math.floor(dz * INV_PER + 0.5)
-                            else:
-                                dy -= PER * math.floor(dy * INV_PER + 0.5)
-                        r2 = dx * dx + dz * dz
-                        if THREE:
-                            r2 += dy * dy
+                        dx, dy, dz, r2 = separation(xi, yi, zi, pos, j)
                         if r2 >= SUPP2 or kind[j] != 0:
                             continue
                         fr = f_ker(math.sqrt(r2))
@@ -292,19 +266,7 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
                     t_zz = tau[i, 2]
             for s in range(nseg):
                 for j in range(segs[c, s, 0], segs[c, s, 1]):
-                    dx = xi - pos[j, 0]
-                    dz = zi - pos[j, ZA]
-                    dy = yi - pos[j, 1] if THREE else 0.0
-                    if PERIODIC:
-                        if PAX == 0:
-                            dx -= PER * math.floor(dx * INV_PER + 0.5)
-                        elif PAX == ZA:
-                            dz -= PER * math.floor(dz * INV_PER + 0.5)
-                        else:
-                            dy -= PER * math.floor(dy * INV_PER + 0.5)
-                    r2 = dx * dx + dz * dz
-                    if THREE:
-                        r2 += dy * dy
+                    dx, dy, dz, r2 = separation(xi, yi, zi, pos, j)
                     if r2 >= SUPP2:
                         continue
                     r = math.sqrt(r2)

@@ -15,6 +15,7 @@ import math
 import numba
 from numba import prange
 
+from .cells import make_separation
 from .smoothing import make_kernel
 from ._memo import memoize_factory
 
@@ -27,10 +28,7 @@ def make_shepard(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
     ZA = dim - 1
     SUPP2 = (2.0 * float(h)) ** 2
     W0 = w_ker(0.0)
-    PERIODIC = periodic_axis is not None
-    PAX = int(periodic_axis) if PERIODIC else -1
-    PER = float(period) if PERIODIC else 1.0
-    INV_PER = 1.0 / PER
+    separation = make_separation(dim, periodic_axis, period)
 
     @numba.njit(cache=False, parallel=True)
     def shepard(pos, rho, mass, kind, slot, segs, rho_out):
@@ -49,19 +47,7 @@ def make_shepard(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
                 for j in range(segs[c, s, 0], segs[c, s, 1]):
                     if kind[j] != 0 or j == i:
                         continue
-                    dx = xi - pos[j, 0]
-                    dz = zi - pos[j, ZA]
-                    dy = yi - pos[j, 1] if THREE else 0.0
-                    if PERIODIC:
-                        if PAX == 0:
-                            dx -= PER * math.floor(dx * INV_PER + 0.5)
-                        elif PAX == ZA:
-                            dz -= PER * math.floor(dz * INV_PER + 0.5)
-                        else:
-                            dy -= PER * math.floor(dy * INV_PER + 0.5)
-                    r2 = dx * dx + dz * dz
-                    if THREE:
-                        r2 += dy * dy
+                    dx, dy, dz, r2 = separation(xi, yi, zi, pos, j)
                     if r2 >= SUPP2:
                         continue
                     wk = mass[j] * w_ker(math.sqrt(r2))
