@@ -86,39 +86,6 @@ def _load_vector(t, times, values, gptr, gidx, gval, f):
             f[gidx[j]] += h * gval[j]
 
 
-@njit(cache=True, fastmath=True)
-def advance(nsteps, t, dt, u, vh, vh_prev, fext, fint, work, Ks, ds, Kb, db, minv, alpha, beta,
-            times, values, gptr, gidx, gval):
-    """Advance ``nsteps`` steps in place; returns the new time and accumulated external work.
-
-    ``minv`` is the inverse lumped mass with zeros at constrained DOFs; ``fext`` holds
-    f_ext at the current time on entry and on exit; ``vh_prev`` ends as v_{n-1/2}.
-    """
-    ndof = u.size
-    c1 = (1.0 - 0.5 * alpha * dt) / (1.0 + 0.5 * alpha * dt)
-    c2 = dt / (1.0 + 0.5 * alpha * dt)
-    fnew = np.empty(ndof)
-    arg = np.empty(ndof)
-    for _ in range(nsteps):
-        t += dt
-        _load_vector(t, times, values, gptr, gidx, gval, fnew)
-        w = 0.0
-        for i in range(ndof):
-            du = dt * vh[i]
-            u[i] += du
-            w += 0.5 * (fext[i] + fnew[i]) * du
-            fext[i] = fnew[i]
-            arg[i] = u[i] + beta * vh[i]
-            fint[i] = 0.0
-        work += w
-        add_element_forces(Ks, ds, arg, fint)
-        add_element_forces(Kb, db, arg, fint)
-        for i in range(ndof):
-            vh_prev[i] = vh[i]
-            vh[i] = c1 * vh[i] + c2 * minv[i] * (fext[i] - fint[i])
-    return t, work
-
-
 @njit(cache=True, fastmath=True, parallel=True)
 def _element_forces_threads(K, dofs, u, buf):
     """buf[e] = K_e u_e for every element, in parallel (no scatter: no races)."""
@@ -140,11 +107,9 @@ def _scatter(dofs, buf, f):
 
 
 @njit(cache=True, fastmath=True)
-def advance_threads(nsteps, t, dt, u, vh, vh_prev, fext, fint, work, Ks, ds, Kb, db, minv, alpha, beta,
-                    times, values, gptr, gidx, gval, bufs, bufb):
-    """:func:`advance` with the element forces computed on numba's threads (``bufs``,
-    ``bufb``: (ne, 24) and (nb, 12) scratch); the scatter stays serial, so the result is
-    the serial one to round-off."""
+def _advance(nsteps, t, dt, u, vh, vh_prev, fext, fint, work, Ks, ds, Kb, db, minv, alpha, beta,
+             times, values, gptr, gidx, gval, threaded, bufs, bufb):
+    """The central-difference loop behind :func:`advance` and :func:`advance_threads`."""
     ndof = u.size
     c1 = (1.0 - 0.5 * alpha * dt) / (1.0 + 0.5 * alpha * dt)
     c2 = dt / (1.0 + 0.5 * alpha * dt)
@@ -162,16 +127,42 @@ def advance_threads(nsteps, t, dt, u, vh, vh_prev, fext, fint, work, Ks, ds, Kb,
             arg[i] = u[i] + beta * vh[i]
             fint[i] = 0.0
         work += w
-        if ds.shape[0]:
-            _element_forces_threads(Ks, ds, arg, bufs)
-            _scatter(ds, bufs, fint)
-        if db.shape[0]:
-            _element_forces_threads(Kb, db, arg, bufb)
-            _scatter(db, bufb, fint)
+        if threaded:
+            if ds.shape[0]:
+                _element_forces_threads(Ks, ds, arg, bufs)
+                _scatter(ds, bufs, fint)
+            if db.shape[0]:
+                _element_forces_threads(Kb, db, arg, bufb)
+                _scatter(db, bufb, fint)
+        else:
+            add_element_forces(Ks, ds, arg, fint)
+            add_element_forces(Kb, db, arg, fint)
         for i in range(ndof):
             vh_prev[i] = vh[i]
             vh[i] = c1 * vh[i] + c2 * minv[i] * (fext[i] - fint[i])
     return t, work
+
+
+@njit(cache=True, fastmath=True)
+def advance(nsteps, t, dt, u, vh, vh_prev, fext, fint, work, Ks, ds, Kb, db, minv, alpha, beta,
+            times, values, gptr, gidx, gval):
+    """Advance ``nsteps`` steps in place; returns the new time and accumulated external work.
+
+    ``minv`` is the inverse lumped mass with zeros at constrained DOFs; ``fext`` holds
+    f_ext at the current time on entry and on exit; ``vh_prev`` ends as v_{n-1/2}.
+    """
+    return _advance(nsteps, t, dt, u, vh, vh_prev, fext, fint, work, Ks, ds, Kb, db, minv, alpha, beta,
+                    times, values, gptr, gidx, gval, False, np.empty((0, 24)), np.empty((0, 12)))
+
+
+@njit(cache=True, fastmath=True)
+def advance_threads(nsteps, t, dt, u, vh, vh_prev, fext, fint, work, Ks, ds, Kb, db, minv, alpha, beta,
+                    times, values, gptr, gidx, gval, bufs, bufb):
+    """:func:`advance` with the element forces computed on numba's threads (``bufs``,
+    ``bufb``: (ne, 24) and (nb, 12) scratch); the scatter stays serial, so the result is
+    the serial one to round-off."""
+    return _advance(nsteps, t, dt, u, vh, vh_prev, fext, fint, work, Ks, ds, Kb, db, minv, alpha, beta,
+                    times, values, gptr, gidx, gval, True, bufs, bufb)
 
 
 @njit(cache=True)
