@@ -83,6 +83,9 @@ def prepare(loaded: LoadedCase, only: str | None = None) -> tuple[Scene, Plan]:
     return scene, plan
 
 
+PROGRESS_LOG_S = 60.0  # wall seconds between progress lines in the run's log
+
+
 def run_case(loaded: LoadedCase, out: Path | None = None, *, only: str | None = None, threads: int | None = None,
              resume: bool = False, quiet: bool = False, progress: bool = True) -> RunOutcome:
     scene, plan = prepare(loaded, only)
@@ -118,8 +121,14 @@ def run_case(loaded: LoadedCase, out: Path | None = None, *, only: str | None = 
                 break
             task = bar.add_task(step.plugin, total=1.0, text="")
 
-            def prog(done, total, text="", _t=task):
+            last_logged = [time.perf_counter()]
+
+            def prog(done, total, text="", _t=task, _p=step.plugin, _last=last_logged):
                 bar.update(_t, completed=min(done / total, 1.0) if total else 0.0, text=text)
+                now = time.perf_counter()
+                if now - _last[0] >= PROGRESS_LOG_S:  # the log file shows progress too (quiet runs)
+                    _last[0] = now
+                    log.info("%s: %.1f %% %s", _p, 100.0 * done / total if total else 0.0, text)
 
             def flush(ds, _p=step.plugin):
                 write_dataset(_finish_attrs(ds, _p, registry, loaded, scene, None), rd.result(_p))
