@@ -28,6 +28,7 @@ class PluginInfo:
     executables: list[str] = field(default_factory=list)
     python_modules: list[str] = field(default_factory=list)
     install_hint: str = ""
+    check: str = ""  # "module:function" -> (scene, effects, options) -> [(key, message)]: input it cannot run
 
     def missing(self) -> list[str]:
         out = [f"executable '{e}' not found on PATH" for e in self.executables if shutil.which(e) is None]
@@ -49,6 +50,13 @@ class PluginInfo:
         """Effects this one consumes when the plan has them (soft needs: order and inputs only)."""
         return list(self.provides.get(effect, {}).get("uses", []))
 
+    def check_input(self, scene, effects, options: dict) -> list[tuple[str, str]]:
+        """The manifest's input check (imports only the module it names); [] when it has none."""
+        if not self.check:
+            return []
+        module, _, fn = self.check.partition(":")
+        return list(getattr(importlib.import_module(module), fn)(scene, effects, options))
+
     def load(self):
         module, _, cls = self.target.partition(":")
         mod = importlib.import_module(module)
@@ -69,7 +77,7 @@ def read_manifest(path: Path, target: str) -> PluginInfo:
         name=data["name"], version=str(data.get("version", "0")), description=data.get("description", ""),
         target=data.get("class", target), provides={k: dict(v) for k, v in data.get("provides", {}).items()},
         executables=list(req.get("executables", [])), python_modules=list(req.get("python_modules", [])),
-        install_hint=req.get("install_hint", ""))
+        install_hint=req.get("install_hint", ""), check=str(data.get("check", "")))
 
 
 def discover() -> dict[str, PluginInfo]:

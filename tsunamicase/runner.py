@@ -79,7 +79,15 @@ def _signals(ctx_holder: list):
 def prepare(loaded: LoadedCase, only: str | None = None) -> tuple[Scene, Plan]:
     """Resolve and plan; raises CaseError / PlanError before anything is written."""
     scene = resolve(loaded)
-    plan = make_plan(loaded.spec, discover(), only=only)
+    registry = discover()
+    plan = make_plan(loaded.spec, registry, only=only)
+    problems = []
+    for step in plan.steps:  # what a plugin of the plan cannot run (its manifest's check), before anything runs
+        opts = getattr(loaded.spec.solver, step.plugin, None)
+        problems += registry[step.plugin].check_input(scene, frozenset(step.effects),
+                                                      opts.model_dump() if opts is not None else {})
+    if problems:
+        raise CaseError(problems)
     return scene, plan
 
 

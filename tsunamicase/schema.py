@@ -290,6 +290,11 @@ class OpenFOAMOptions(Strict):
         "auto picks blockmesh when nothing lies inside the tank")
     air_density: PositiveFloat = Field(1.2, description="density of the air phase [kg m-3]")
     surface_tension: float = Field(0.07, ge=0, description="water-air surface tension [N m-1]")
+    wave_model: Literal["auto", "StokesI", "StokesII", "StokesV", "cnoidal", "streamFunction", "Boussinesq",
+                        "Grimshaw", "McCowan"] = Field(
+        "auto", description="v1912 wave model of the inlet for the case's wave maker (auto: chosen from H, T, depth; "
+        "see docs/openfoam.md)")
+    wave_absorption: bool = Field(True, description="active absorption at the wave inlet (v1912 activeAbsorption)")
 
 
 class SolverOptions(Strict):

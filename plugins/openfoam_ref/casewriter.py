@@ -30,7 +30,8 @@ from pathlib import Path
 import numpy as np
 
 from . import mesh as M
-from .foamdict import Dimensions, Quoted, Uniform, write_foam_file
+from . import waves as W
+from .foamdict import Dimensions, Quoted, Uniform, write_foam_file, write_raw_list
 
 AIR_NU = 1.48e-5
 
@@ -55,6 +56,7 @@ class CaseInfo:
     surfaces: list[dict] = field(default_factory=list)  # per surface label: how its force is formed
     front: dict | None = None  # surge-front sampling: axis, along (per column), start
     n_cells: int = 0
+    wave: dict | None = None  # the inlet wave: patch, x, kind, model (and why), height, period, depth
 
     def save(self, case_dir: Path) -> None:
         (Path(case_dir) / "tsunamicase.json").write_text(json.dumps(asdict(self), indent=1))
@@ -164,9 +166,24 @@ def decompose_par_dict(n: int) -> dict:
             "distributed": False, "roots": []}
 
 
-def _bc(ptype: str, field_name: str) -> dict:
+MAPPED_INLET = {  # the solitary inlet: values from constant/boundaryData/inlet (write_solitary_inlet)
+    "U": {"type": "timeVaryingMappedFixedValue", "offset": [0.0, 0.0, 0.0], "setAverage": False, "mapMethod": "nearest",
+          "value": Uniform([0, 0, 0])},
+    "p_rgh": {"type": "fixedFluxPressure", "value": Uniform(0)},
+    "alpha.water": {"type": "timeVaryingMappedFixedValue", "offset": 0.0, "setAverage": False, "mapMethod": "nearest",
+                    "value": Uniform(0)},
+}
+
+
+def _bc(ptype: str, field_name: str, patch: str = "", inlet: str | None = None) -> dict:
     if ptype == "empty":
         return {"type": "empty"}
+    if patch == M.INLET and inlet == W.GORING_INLET:
+        return MAPPED_INLET[field_name]
+    if patch == M.INLET:  # the wave inlet: v1912's wave boundary conditions (constant/waveProperties)
+        return {"U": {"type": "waveVelocity", "value": Uniform([0, 0, 0])},
+                "p_rgh": {"type": "fixedFluxPressure", "value": Uniform(0)},
+                "alpha.water": {"type": "waveAlpha", "value": Uniform(0)}}[field_name]
     if ptype == "patch":  # the open roof
         return {"U": {"type": "pressureInletOutletVelocity", "value": Uniform([0, 0, 0])},
                 "p_rgh": {"type": "totalPressure", "p0": Uniform(0)},
@@ -175,13 +192,13 @@ def _bc(ptype: str, field_name: str) -> dict:
             "alpha.water": {"type": "zeroGradient"}}[field_name]
 
 
-def write_fields(case_dir: Path, patches: dict[str, str]) -> None:
+def write_fields(case_dir: Path, patches: dict[str, str], inlet: str | None = None) -> None:
     specs = {"U": ("volVectorField", Dimensions([0, 1, -1, 0, 0, 0, 0]), Uniform([0, 0, 0])),
              "p_rgh": ("volScalarField", Dimensions([1, -1, -2, 0, 0, 0, 0]), Uniform(0)),
              "alpha.water": ("volScalarField", DIMLESS, Uniform(0))}
     for name, (cls, dims, val) in specs.items():
         body = {"dimensions": dims, "internalField": val,
-                "boundaryField": {p: _bc(t, name) for p, t in patches.items()}}
+                "boundaryField": {p: _bc(t, name, p, inlet) for p, t in patches.items()}}
         write_foam_file(Path(case_dir) / "0" / name, body, cls=cls, obj=name, location="0")
 
 
@@ -194,9 +211,12 @@ def write_case(scene, case_dir: Path, options: dict) -> tuple[CaseInfo, M.Grid]:
     """
     if scene.tank_lo is None:
         raise ValueError("the OpenFOAM plugin needs domain.tank")
+    inlet = None
     if scene.wave is not None:
-        raise NotImplementedError("waves are not written for OpenFOAM yet (the v1912 wave boundary conditions "
-                                  "are not wired up); run the case without crosscheck")
+        problems = check_scene(scene, options)
+        if problems:
+            raise ValueError("; ".join(f"{k}: {m}" for k, m in problems))
+        inlet = W.inlet_wave(scene.wave, float(scene.g), float(scene.wave.spec.x0), options)
     if scene.periodic_axis is not None:
         raise NotImplementedError("periodic domains are not written for OpenFOAM yet")
     case_dir = Path(case_dir)
@@ -217,19 +237,173 @@ def write_case(scene, case_dir: Path, options: dict) -> tuple[CaseInfo, M.Grid]:
                               str(_opt(options, "mesh", "auto")))
     write_foam_file(case_dir / "system" / "setFieldsDict", set_fields_dict(scene, grid), obj="setFieldsDict",
                     location="system")
+    if inlet is not None and inlet.model != W.GORING_INLET:
+        write_foam_file(case_dir / "constant" / "waveProperties",
+                        W.wave_properties(M.INLET, inlet, inlet_depth(scene)),
+                        obj="waveProperties", location="constant")
     n = int(_opt(options, "threads", 1))
     write_foam_file(case_dir / "system" / "decomposeParDict", decompose_par_dict(max(n, 1)),
                     obj="decomposeParDict", location="system")
     info = CaseInfo(dim=scene.dim, thickness=grid.thickness, h=grid.h, mesh_kind=kind, t_end=float(scene.t_end),
                     output_interval=float(scene.output_interval), rho_water=float(scene.rho0),
                     rho_air=float(_opt(options, "air_density", 1.2)), g=float(scene.g), n_cells=grid.n_cells)
+    if inlet is not None:
+        info.wave = {"patch": M.INLET, "x": float(scene.wave.spec.x0), "kind": scene.wave.kind, "model": inlet.model,
+                     "reason": inlet.reason, "height": inlet.target_height, "period": inlet.period,
+                     "depth": inlet.depth, "depth_ref": inlet_depth(scene), **_plain(inlet.info)}
     return info, grid
 
 
-def write_fields_for_mesh(case_dir: Path) -> dict[str, str]:
+def _plain(d: dict) -> dict:
+    """The JSON-able scalars of a dict (numpy numbers as Python ones)."""
+    def conv(v):
+        if isinstance(v, (bool, np.bool_)):
+            return bool(v)
+        if isinstance(v, (int, np.integer)):
+            return int(v)
+        return float(v) if isinstance(v, (float, np.floating)) else v
+    keep = (str, bool, float, int, np.number, np.bool_)
+    return {k: conv(v) for k, v in d.items() if v is None or isinstance(v, keep)}
+
+
+# ------------------------------------------------------------------ waves: input checks
+def check_input(scene, effects, options: dict) -> list[tuple[str, str]]:
+    """The manifest's ``check``: what this plugin cannot write, as (YAML key, message).
+
+    Called before anything runs, so bad input exits 2 naming its key."""
+    problems: list[tuple[str, str]] = []
+    if scene.tank_lo is None:
+        problems.append(("domain.tank", "the OpenFOAM plugin needs a tank (domain.tank)"))
+        return problems
+    if scene.periodic_axis is not None:
+        problems.append(("domain.periodic", "periodic domains are not written for OpenFOAM"))
+    return problems + check_scene(scene, dict(options or {}))
+
+
+def _still_level_at(scene, x: float) -> float | None:
+    for level, xa, xb in scene.still_water:
+        if xa - 1e-9 <= x <= xb + 1e-9:
+            return float(level)
+    for lo, hi in scene.water_blocks:
+        if lo[0] - 1e-9 <= x <= hi[0] + 1e-9:
+            return float(hi[-1])
+    return None
+
+
+def inlet_depth(scene) -> float:
+    """Still-water depth over the bed at the inlet (the paddle's rest position)."""
+    x0 = float(scene.wave.spec.x0)
+    level = _still_level_at(scene, x0)
+    return float(level - scene.bed_z(np.array([x0]))[0]) if level is not None else float(scene.wave.spec.depth)
+
+
+def check_scene(scene, options: dict) -> list[tuple[str, str]]:
+    """Problems (YAML key, message) of a scene the OpenFOAM plugin cannot write as asked.
+
+    With a wave maker: the wave kind and its model (``solver.openfoam.wave_model``), a
+    delayed start, the still water and the depth at the inlet (the paddle's ``depth``
+    must be the water depth at ``x0``: the inlet imposes the wave over the meshed water
+    column), and everything the case measures or builds must lie downstream of the
+    inlet (the tank behind the paddle is not meshed).
+    """
+    problems: list[tuple[str, str]] = []
+    if scene.wave is None:
+        return problems
+    kind, w = scene.wave.kind, scene.wave.spec
+    key = f"wave.{kind}"
+    forced = options.get("wave_model") or "auto"
+    if kind == "regular_piston":
+        if forced not in ("auto",) + W.REGULAR_MODELS:
+            problems.append(("solver.openfoam.wave_model", f"{forced!r} is not a regular-wave model of v1912 "
+                             f"({', '.join(W.REGULAR_MODELS)}, or auto) for {key}"))
+    elif kind == "solitary_piston":
+        if forced != "auto":
+            problems.append(("solver.openfoam.wave_model", f"{forced!r} for {key}: v1912's solitary wave models "
+                             "(Boussinesq, Grimshaw, McCowan) are broken in this build (their base class reads "
+                             "waveAngle before setting it: SIGSEGV / SIGFPE or a garbage x0); leave it auto (the "
+                             "inlet then imposes the paddle's own velocity, docs/openfoam.md)"))
+    else:
+        problems.append((key, "not written for OpenFOAM: the v1912 inlet makes regular_piston and solitary_piston "
+                         "waves only (run this case with SPH alone)"))
+        return problems
+    if w.start > 0:
+        problems.append((key + ".start", f"the v1912 inlet starts its wave at t = 0; a delayed start ({w.start} s) "
+                         "is not written for OpenFOAM"))
+    x0 = float(w.x0)
+    level = _still_level_at(scene, x0)
+    if level is None:
+        problems.append((key + ".x0", f"no still water at the inlet x0 = {x0} m (the OpenFOAM inlet needs water)"))
+    else:
+        depth = level - float(scene.bed_z(np.array([x0]))[0])
+        h_cell = scene.dp / float(_opt(options, "cells_per_dp", 1.0))
+        if abs(depth - w.depth) > max(0.5 * h_cell, 0.01 * w.depth):
+            problems.append((key + ".depth", f"{w.depth} m, but the water at the inlet x0 = {x0} m is {depth:.4g} m "
+                             "deep (still level minus bed): the OpenFOAM inlet imposes the wave over that column"))
+    for name, p in zip(scene.probes.names, scene.probes.position):
+        if p[0] < x0:
+            problems.append(("requests.pressure", f"probe {name} at x = {p[0]:.4g} m lies behind the inlet x0 = {x0} "
+                             "m (not meshed in OpenFOAM)"))
+    for name, p in zip(scene.gauges.names, scene.gauges.position):
+        if p[0] < x0:
+            problems.append(("requests.elevation", f"gauge {name} at x = {p[0]:.4g} m lies behind the inlet x0 = {x0} "
+                             "m (not meshed in OpenFOAM)"))
+    for name, p in zip(scene.vprobe_names, scene.vprobe_position):
+        if p[0] < x0:
+            problems.append(("requests.velocity", f"probe {name} at x = {p[0]:.4g} m lies behind the inlet x0 = "
+                             f"{x0} m (not meshed in OpenFOAM)"))
+    for i, s in enumerate(scene.structures):
+        if s.kind is not None and s.lo is not None and s.lo[0] < x0:
+            problems.append((f"structures.{i}", f"{s.name} reaches x = {s.lo[0]:.4g} m, behind the inlet x0 = {x0} m"))
+    for label in scene.surfaces:
+        if label.startswith("tank.xmin"):
+            problems.append(("requests", f"{label}: the tank's x-min wall is the wave inlet in OpenFOAM"))
+    return problems
+
+
+def write_fields_for_mesh(case_dir: Path, scene=None, info: CaseInfo | None = None) -> dict[str, str]:
+    """The 0/ fields once the mesh exists (and, for a solitary wave, the inlet's boundaryData)."""
     patches = M.patch_types(case_dir)
-    write_fields(case_dir, patches)
+    inlet = info.wave["model"] if info is not None and info.wave else None
+    if inlet == W.GORING_INLET:
+        write_solitary_inlet(case_dir, scene, info)
+    write_fields(case_dir, patches, inlet)
     return patches
+
+
+def write_solitary_inlet(case_dir: Path, scene, info: CaseInfo) -> None:
+    """constant/boundaryData/inlet: the inlet face centres and, per time, U and alpha.water.
+
+    U is the paddle's velocity on every face below the level (the whole face moves, so the
+    water flux of the interface face is alpha U exactly), 0 above; alpha is the face's wet
+    fraction under the level base + h + eta(t) (:func:`waves.solitary_inlet_series`)."""
+    pm = M.read_polymesh(case_dir)
+    p = pm.patches[M.INLET]
+    idx = np.arange(p["startFace"], p["startFace"] + p["nFaces"])
+    cen, _ = pm.patch_geometry(M.INLET)
+    P = pm.points[np.asarray(pm.faces)[idx]]
+    zlo, zhi = P[:, :, 2].min(1), P[:, :, 2].max(1)
+    base = float(zlo.min())
+    w = scene.wave.spec
+    dur = float(scene.paddle_motion.t[-1])
+    dt = float(np.clip(scene.output_interval, dur / 1000.0, dur / 200.0))  # 200 to 1000 tables over the motion
+    t, U, eta = W.solitary_inlet_series(scene.paddle_motion, float(w.height), info.wave["depth_ref"], float(scene.g),
+                                        float(scene.t_end), dt)
+    root = Path(case_dir) / "constant" / "boundaryData" / M.INLET
+    write_raw_list(root / "points", cen)
+    for ti, ui, ei in zip(t, U, eta):
+        level = base + info.wave["depth_ref"] + ei
+        frac = np.clip((level - zlo) / np.maximum(zhi - zlo, 1e-300), 0.0, 1.0)
+        u = np.where(frac > 0, ui, 0.0)
+        d = root / _time_name(ti)
+        write_raw_list(d / "U", np.stack([u, np.zeros_like(u), np.zeros_like(u)], 1))
+        write_raw_list(d / "alpha.water", frac)
+    info.wave["table_dt"] = dt
+    info.wave["table_times"] = int(len(t))
+
+
+def _time_name(t: float) -> str:
+    """An OpenFOAM time-directory name (what timeName writes for 'general' format, 8 digits)."""
+    return f"{t:.8g}"
 
 
 # ------------------------------------------------------------------ stage 2: probes

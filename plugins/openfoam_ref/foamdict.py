@@ -40,6 +40,7 @@ from typing import Any
 import numpy as np
 
 __all__ = ["Quoted", "Dimensions", "Dimensioned", "Uniform", "Nonuniform", "dumps", "loads", "foam_file_text",
+           "write_raw_list", "read_raw_list",
            "write_foam_file", "read_foam_file", "FoamParseError"]
 
 BANNER = ("/*--------------------------------*- C++ -*----------------------------------*\\\n"
@@ -527,3 +528,36 @@ def read_list_file(path) -> tuple[dict, Any]:
     if len(vals) != n:
         raise FoamParseError(f"{path}: expected {n} values, read {len(vals)}")
     return header, vals
+
+
+def write_raw_list(path, values) -> None:
+    """A counted list with no FoamFile header: what ``timeVaryingMappedFixedValue`` reads from
+    ``constant/boundaryData/<patch>/points`` and ``.../<time>/<field>`` (v1912 refuses a header
+    there). ``values``: N scalars or an (N, 3) array of vectors; numbers as :func:`dumps` writes them."""
+    a = np.asarray(values, float)
+    if a.ndim == 1:
+        rows = [_fmt_number(float(x)) for x in a]
+    elif a.ndim == 2 and a.shape[1] == 3:
+        rows = ["(" + " ".join(_fmt_number(float(x)) for x in r) + ")" for r in a]
+    else:
+        raise ValueError(f"write_raw_list: expected N scalars or (N, 3) vectors, got shape {a.shape}")
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(f"{len(rows)}\n(\n" + "\n".join(rows) + "\n)\n")
+
+
+def read_raw_list(path) -> np.ndarray:
+    """Read a counted list written by :func:`write_raw_list` (or OpenFOAM's own headerless
+    boundaryData files, counted or not): N scalars, or an (N, 3) array when the entries are
+    vectors."""
+    text = _COMMENTS.sub(" ", Path(path).read_text()).strip()
+    m = re.match(r"(\d+)?\s*\(", text)
+    if not m:
+        raise FoamParseError(f"{path}: no list found")
+    inner = text[m.end():text.rindex(")")]
+    vec = "(" in inner
+    vals = np.array(inner.replace("(", " ").replace(")", " ").split(), dtype=float)
+    out = vals.reshape(-1, 3) if vec else vals
+    if m.group(1) is not None and len(out) != int(m.group(1)):
+        raise FoamParseError(f"{path}: expected {m.group(1)} entries, read {len(out)}")
+    return out

@@ -23,6 +23,9 @@ size) with ``empty`` front and back; OpenFOAM coordinates are then (x, 0, z).
 Patch names: ``tank_xmin``, ``tank_xmax``, ``tank_zmin`` (and ``tank_ymin``,
 ``tank_ymax`` in 3-D), ``atmosphere`` (the open roof), ``frontBack`` (2-D),
 ``<structure>_<face>`` for each structure face, ``bed`` and ``walls`` for the rest.
+A scene with a wave maker starts at the paddle's rest position x0 (the tank behind
+the paddle is not meshed) and its x-min end is the patch ``inlet`` (type ``patch``)
+where the wave boundary conditions act.
 """
 
 from __future__ import annotations
@@ -95,11 +98,26 @@ def _axis_lines(lo: float, hi: float, breaks: list[float], h: float) -> tuple[np
     return np.concatenate(lines), segs
 
 
+INLET = "inlet"
+
+
+def wave_inlet_x(scene) -> float | None:
+    """x of the wave inlet (the paddle's rest position x0), or None without a wave maker."""
+    if getattr(scene, "wave", None) is None:
+        return None
+    return float(scene.wave.spec.x0)
+
+
 def plan_grid(scene, cells_per_dp: float) -> Grid:
-    """The tensor grid for the scene's tank with break lines at structure/water edges."""
+    """The tensor grid for the scene's tank with break lines at structure/water edges.
+
+    With a wave maker the grid starts at the paddle's rest position x0 (the inlet)."""
     dim = scene.dim
     h = scene.dp / cells_per_dp
     lo, hi = to_foam(scene.tank_lo, dim)[0], to_foam(scene.tank_hi, dim)[0]
+    x_in = wave_inlet_x(scene)
+    if x_in is not None:
+        lo[0] = x_in
     breaks: list[list[float]] = [[], [], []]
     for s in scene.structures:
         if s.kind in ("wall", "box") and s.lo is not None:
@@ -137,8 +155,10 @@ def needs_castellation(scene) -> bool:
 
 
 # ------------------------------------------------------------------ blockMesh (box tank)
-def block_mesh_dict(grid: Grid) -> dict:
-    """blockMeshDict body for a box tank: a tensor product of blocks, patches on the outside."""
+def block_mesh_dict(grid: Grid, inlet: bool = False) -> dict:
+    """blockMeshDict body for a box tank: a tensor product of blocks, patches on the outside.
+
+    ``inlet``: the x-min end is the wave inlet (patch ``inlet``, type ``patch``)."""
     xs = [grid.segments[0][0][0]] + [s[1] for s in grid.segments[0]]
     ys = [grid.segments[1][0][0]] + [s[1] for s in grid.segments[1]]
     zs = [grid.segments[2][0][0]] + [s[1] for s in grid.segments[2]]
@@ -174,7 +194,9 @@ def block_mesh_dict(grid: Grid) -> dict:
             k = nZ - 1
             faces["atmosphere"].append([vid(i, j, k), vid(i + 1, j, k), vid(i + 1, j + 1, k), vid(i, j + 1, k)])
     boundary = []
-    for name in ("tank_xmin", "tank_xmax", "tank_zmin"):
+    if inlet:
+        boundary += [INLET, {"type": "patch", "faces": faces["tank_xmin"]}]
+    for name in ("tank_xmax", "tank_zmin") if inlet else ("tank_xmin", "tank_xmax", "tank_zmin"):
         boundary += [name, {"type": "wall", "faces": faces[name]}]
     if grid.dim == 2:
         boundary += ["frontBack", {"type": "empty", "faces": faces["tank_ymin"] + faces["tank_ymax"]}]
@@ -322,9 +344,10 @@ def _read_boundary(path: Path) -> dict[str, dict]:
     return out
 
 
-def castellate(scene, grid: Grid) -> tuple[dict, dict]:
+def castellate(scene, grid: Grid, inlet: bool = False) -> tuple[dict, dict]:
     """Active cells, faces, owner/neighbour and patches of the stepped mesh.
 
+    ``inlet``: the x-min end is the wave inlet (patch ``inlet``, type ``patch``).
     Returns (mesh arrays, patch info) ready for :func:`write_polymesh`.
     """
     xs, ys, zs = grid.lines
@@ -423,7 +446,8 @@ def castellate(scene, grid: Grid) -> tuple[dict, dict]:
     nrm[np.arange(len(bq)), bax] = np.sign(bside)
     names = np.empty(len(bq), dtype=object)
     dom = np.abs(bside) == 2
-    tank_names = {(0, -2): "tank_xmin", (0, 2): "tank_xmax", (1, -2): "tank_ymin", (1, 2): "tank_ymax",
+    tank_names = {(0, -2): INLET if inlet else "tank_xmin", (0, 2): "tank_xmax", (1, -2): "tank_ymin",
+                  (1, 2): "tank_ymax",
                   (2, -2): "tank_zmin", (2, 2): "atmosphere"}
     for (ax, sd), nm in tank_names.items():
         names[dom & (bax == ax) & (bside == sd)] = nm
@@ -433,7 +457,7 @@ def castellate(scene, grid: Grid) -> tuple[dict, dict]:
     lab = FaceLabeller(scene, grid.h)
     if solid.any():
         names[solid] = lab.label(cen[solid], nrm[solid])
-    order_names = (["tank_xmin", "tank_xmax", "tank_ymin", "tank_ymax", "tank_zmin"]
+    order_names = ([INLET if inlet else "tank_xmin", "tank_xmax", "tank_ymin", "tank_ymax", "tank_zmin"]
                    + sorted({n for n in names if n not in tank_names.values() and n != "frontBack"})
                    + ["atmosphere", "frontBack"])
     faces_out = [qi]
@@ -448,7 +472,7 @@ def castellate(scene, grid: Grid) -> tuple[dict, dict]:
         sel = sel[np.argsort(bo[sel], kind="stable")]
         faces_out.append(bq[sel])
         owner_out.append(bo[sel])
-        ptype = "patch" if nm == "atmosphere" else "empty" if nm == "frontBack" else "wall"
+        ptype = "patch" if nm in ("atmosphere", INLET) else "empty" if nm == "frontBack" else "wall"
         patches[nm] = {"type": ptype, "nFaces": int(len(sel)), "startFace": int(start)}
         start += len(sel)
     faces_all = np.concatenate(faces_out)
@@ -503,15 +527,16 @@ def write_mesh(case_dir: Path, scene, cells_per_dp: float, kind: str = "auto") -
     Returns (kind used, grid). ``kind``: auto, blockmesh, castellated.
     """
     grid = plan_grid(scene, cells_per_dp)
+    inlet = wave_inlet_x(scene) is not None
     if kind == "auto":
         kind = "castellated" if needs_castellation(scene) else "blockmesh"
     if kind == "blockmesh":
         if needs_castellation(scene):
             raise ValueError("blockmesh meshes only box tanks; this scene has a bed or structures (use castellated)")
-        write_foam_file(Path(case_dir) / "system" / "blockMeshDict", block_mesh_dict(grid), obj="blockMeshDict",
+        write_foam_file(Path(case_dir) / "system" / "blockMeshDict", block_mesh_dict(grid, inlet), obj="blockMeshDict",
                         location="system")
     elif kind == "castellated":
-        mesh, patches = castellate(scene, grid)
+        mesh, patches = castellate(scene, grid, inlet)
         write_polymesh(case_dir, mesh, patches)
     else:
         raise ValueError(f"unknown mesh kind {kind!r}")
@@ -523,5 +548,6 @@ def patch_types(case_dir: Path) -> dict[str, str]:
     return {k: v["type"] for k, v in _read_boundary(Path(case_dir) / "constant" / "polyMesh" / "boundary").items()}
 
 
-__all__ = ["Grid", "PolyMesh", "plan_grid", "write_mesh", "read_polymesh", "block_mesh_dict", "castellate",
+__all__ = ["Grid", "PolyMesh", "INLET", "wave_inlet_x", "plan_grid", "write_mesh", "read_polymesh", "block_mesh_dict",
+           "castellate",
            "write_polymesh", "to_foam", "from_foam", "patch_name", "patch_types"]

@@ -42,9 +42,16 @@ class OpenFOAMPlugin(Plugin):
             raise PluginError(f"cannot write the OpenFOAM case: {exc}") from None
         ctx.log.info("openfoam: case in %s, %s mesh, cell size %.4g m (dp %.4g m / cells_per_dp %s)",
                      case_dir, info.mesh_kind, info.h, scene.dp, opts.get("cells_per_dp", 1.0))
+        if info.wave is not None:
+            w = info.wave
+            ctx.log.info("openfoam: wave inlet at x = %.4g m (the paddle's x0): %s, H = %.4g m%s; %s", w["x"],
+                         w["model"], w["height"], f", T = {w['period']:.4g} s" if w.get("period") else "", w["reason"])
+            if w.get("sf_capped_from") is not None:
+                ctx.log.warning("openfoam: the inlet wave is %.4g m high, not the case's %.4g m (no steady wave of "
+                                "that height exists)", w["height"], w["sf_capped_from"])
         if info.mesh_kind == "blockmesh":
             run_tool(case_dir, "blockMesh")
-        cw.write_fields_for_mesh(case_dir)
+        cw.write_fields_for_mesh(case_dir, scene, info)
         info = cw.write_functions(scene, case_dir, opts, info, grid)
         run_tool(case_dir, "setFields")
         n_proc = int(ctx.threads or opts.get("threads") or 1)
@@ -61,6 +68,10 @@ class OpenFOAMPlugin(Plugin):
         ds.attrs["solver_wall_time_s"] = float(out.wall_time_s)
         ds.attrs["n_processes"] = n_proc
         ds.attrs["plugin_version"] = __version__
+        if info.wave is not None:
+            ds.attrs["inlet_wave_model"] = info.wave["model"]
+            ds.attrs["inlet_wave_height"] = float(info.wave["height"])
+            ds.attrs["inlet_wave_reason"] = info.wave["reason"]
         if out.message:
             ds.attrs["message"] = out.message
         ctx.log.info("openfoam: %s, %d steps, %.1f s (interFoam %.1f s)", out.status, ds.attrs["n_steps"],

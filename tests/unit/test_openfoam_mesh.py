@@ -166,11 +166,21 @@ def test_functions_place_probes_on_faces(tmp_path):
     assert u["boundaryField"]["frontBack"] == {"type": "empty"}
 
 
-def test_waves_are_refused_clearly(tmp_path):
-    class S:
-        tank_lo = np.zeros(2)
-        wave = object()
-        periodic_axis = None
+def test_unwritable_waves_are_refused_with_the_key(tmp_path):
+    """Regular and solitary piston waves become an inlet (tests/unit/test_openfoam_waves.py); the
+    others are refused naming the YAML key (the planner's check does the same before a run)."""
+    sc = _scene(ROOT / "cases" / "recurve_wall_irregular_2d.yaml", "resolution.dp=0.5")
+    with pytest.raises(ValueError, match="wave.irregular_piston"):
+        cw.write_case(sc, tmp_path, {})
 
-    with pytest.raises(NotImplementedError, match="waves"):
-        cw.write_case(S(), tmp_path, {})
+
+def test_wave_mesh_starts_at_the_inlet_and_stays_orthogonal(tmp_path):
+    sc = _scene(ROOT / "cases" / "recurve_wall_2d.yaml", "resolution.dp=0.5")
+    kind, grid = M.write_mesh(tmp_path, sc, 1.0)
+    pm = M.read_polymesh(tmp_path)
+    _check_polymesh(pm)
+    assert kind == "castellated" and grid.lines[0][0] == sc.wave.spec.x0
+    cen, S = pm.patch_geometry(M.INLET)
+    assert pm.patches[M.INLET]["type"] == "patch" and np.allclose(cen[:, 0], -45.0)
+    assert np.allclose(S[:, 0] / np.linalg.norm(S, axis=1), -1.0)  # facing out of the domain, -x
+    assert cen[:, 2].min() == pytest.approx(0.25) and "tank_xmin" not in pm.patches

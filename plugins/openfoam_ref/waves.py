@@ -1,0 +1,433 @@
+"""Waves at an inlet for interFoam (ESI v1912): the wave model for a case's wave maker.
+
+OpenFOAM v1912 generates waves with the boundary conditions ``waveVelocity`` (U) and
+``waveAlpha`` (alpha.water) on an inlet patch, driven by ``constant/waveProperties``
+(``libwaveModels``, IH-Cantabria's implementation: Higuera, Lara & Losada 2013).
+The SPH plugin moves a piston paddle instead; the OpenFOAM domain starts at the
+paddle's rest position x0 and its ``inlet`` patch imposes there the wave the paddle
+is meant to make, with the model's own active absorption (``activeAbsorption``: the
+inlet velocity is corrected by (eta_target - eta_measured) sqrt(g/h), so waves
+reflected by the structure leave through the inlet instead of being re-reflected).
+
+* ``wave.regular_piston`` -> a regular wave of the case's H, T at depth h (the
+  paddle's target wave). The model follows the wave's nonlinearity
+  (:func:`choose_regular_model`): second-order Stokes (``StokesII``) while the Ursell
+  number U = H L^2 / h^3 is below 8 pi^2 / 3 (~26: beyond it the second harmonic
+  makes a secondary crest in the trough) and the wave is far from breaking; otherwise
+  ``streamFunction`` with the coefficients of Fenton's Fourier approximation
+  (Rienecker & Fenton 1981; Fenton 1988), solved here by :func:`stream_function`,
+  which is accurate from deep to shallow water up to the highest wave; its ``uMean``
+  is shifted so that the inlet's mean volume flux, as v1912 evaluates it, is zero
+  (:func:`inlet_mean_flux`). A wave higher than the highest steady wave of its period
+  and depth gets the highest one Fenton's method reaches (a warning). v1912's
+  ``cnoidal`` is not chosen: its velocity carries a mean current that drains the
+  domain. ``solver.openfoam.wave_model`` forces a model.
+* ``wave.solitary_piston`` -> v1912's solitary models (``Boussinesq``, ``Grimshaw``,
+  ``McCowan``) are broken in this build (their base class reads ``waveAngle`` before
+  setting it), so the inlet imposes the SPH paddle's own forcing instead: its velocity
+  U(t) (Goring's depth-averaged velocity of the target wave) over the wet faces and the
+  level h U / (c - U), through ``timeVaryingMappedFixedValue``
+  (:func:`solitary_inlet_series`).
+
+Every dictionary is Python data for :mod:`foamdict`.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+REGULAR_MODELS = ("StokesI", "StokesII", "StokesV", "cnoidal", "streamFunction")
+GORING_INLET = "goringInlet"  # our solitary inlet (timeVaryingMappedFixedValue), not a v1912 wave model
+SOLITARY_MODELS = ("Boussinesq", "Grimshaw", "McCowan")
+URSELL_STOKES_II = 8.0 * math.pi ** 2 / 3.0  # ~26.3: no secondary crest below it
+STOKES_MAX_H_FRACTION = 0.5  # StokesII only up to half the breaking height
+
+
+def dispersion_k(period: float, depth: float, g: float = 9.81) -> float:
+    """Linear wavenumber: omega^2 = g k tanh(k h) (Newton)."""
+    w2 = (2 * math.pi / period) ** 2
+    k = w2 / g / math.sqrt(math.tanh(w2 * depth / g))
+    for _ in range(60):
+        f = g * k * math.tanh(k * depth) - w2
+        df = g * math.tanh(k * depth) + g * k * depth / math.cosh(k * depth) ** 2
+        dk = f / df
+        k -= dk
+        if abs(dk) < 1e-15 * k:
+            break
+    return k
+
+
+def ursell(height: float, period: float, depth: float, g: float = 9.81) -> float:
+    """U = H L^2 / h^3 with the linear wavelength L."""
+    L = 2 * math.pi / dispersion_k(period, depth, g)
+    return height * L ** 2 / depth ** 3
+
+
+def breaking_height(period: float, depth: float, g: float = 9.81) -> float:
+    """Highest steady wave of period T at depth h [m]: Fenton's (1990) fit to Williams' (1981)
+    limits, H_max / h as a function of the wavelength; solved for L with the nonlinear
+    dispersion of that limiting wave approximated by the linear L (conservative: the true L
+    is longer, the true limit a little higher)."""
+    L = 2 * math.pi / dispersion_k(period, depth, g)
+    r = L / depth
+    return depth * (0.141063 * r + 0.0095721 * r ** 2 + 0.0077829 * r ** 3) / (
+        1 + 0.0788340 * r + 0.0317567 * r ** 2 + 0.0093407 * r ** 3)
+
+
+def choose_regular_model(height: float, period: float, depth: float, g: float = 9.81):
+    """(v1912 wave model, why, the stream-function solution or None) for a regular wave H, T in depth h.
+
+    1. ``StokesII`` while U = H L^2 / h^3 < 8 pi^2 / 3 and H < H_break / 2;
+    2. else ``streamFunction`` (Fenton's Fourier method, :func:`stream_function`);
+    3. when no steady wave of that height exists (higher than the highest wave of that
+       period and depth: Fenton's method finds none), ``streamFunction`` of the highest
+       steady wave it reaches. Not v1912's ``cnoidal``, the one model that accepts any
+       height: its velocity carries a mean current -c (eta^2 + etaMS^2) / h^2 (etaMS is
+       the mean square of eta, squared again) that drains the domain (-6.5 m2/s for
+       H 4.5 m, T 7 s, h 6.5 m; docs/openfoam.md).
+    """
+    U = ursell(height, period, depth, g)
+    hb = breaking_height(period, depth, g)
+    if U < URSELL_STOKES_II and height < STOKES_MAX_H_FRACTION * hb:
+        return "StokesII", (f"Ursell number {U:.3g} < 8 pi^2/3 = {URSELL_STOKES_II:.3g} and H = {height:.3g} m "
+                            f"< {STOKES_MAX_H_FRACTION:g} H_break ({hb:.3g} m): second-order Stokes"), None
+    sf = stream_function(height, period, depth, g, cap=True)
+    if sf.info["capped_from"] is not None:
+        return "streamFunction", (f"Ursell number {U:.3g}; H = {height:.4g} m is higher than the highest steady wave "
+                                  f"of T = {period:.4g} s in h = {depth:.4g} m (Fenton's Fourier method reaches "
+                                  f"H = {sf.height:.4g} m with {sf.n} terms; Williams 1981): the inlet makes that "
+                                  "highest steady wave (stream function)"), sf
+    return "streamFunction", (f"Ursell number {U:.3g}, H / H_break = {height / hb:.2f} (H_break {hb:.3g} m): "
+                              f"beyond second-order Stokes; Fenton's Fourier (stream-function) solution, "
+                              f"{sf.n} terms"), sf
+
+
+def inlet_mean_flux(sf: "StreamFunctionWave", n_phase: int = 360, n_z: int = 200) -> float:
+    """Mean volume flux per width [m2 s-1] into the domain over a period, as v1912 evaluates the
+    streamFunction velocity at the inlet: faces above the still level take the velocity at the
+    still level (``waveModel::setPaddlePropeties``), which cuts the crest's flux."""
+    th = np.linspace(0.0, 2 * math.pi, n_phase, endpoint=False)
+    q = np.empty(n_phase)
+    for i, t in enumerate(th):
+        z = np.linspace(0.0, sf.depth + float(sf.eta(t)), n_z)
+        u, _ = sf.velocity(np.full(n_z, t), np.minimum(z, sf.depth))
+        q[i] = np.trapezoid(u, z)
+    return float(q.mean())
+
+
+# ------------------------------------------------------------------ Fenton's Fourier method
+@dataclass
+class StreamFunctionWave:
+    """A steady periodic wave by Fenton's Fourier approximation (dimensional output).
+
+    ``B`` and ``E`` are the dimensionless coefficients v1912's ``streamFunction`` model
+    reads (``Bjs``, ``Ejs``): in the fixed frame, with z above the bed,
+    u = c - ubar + sqrt(g/k) sum j B_j cosh(j k z)/cosh(j k h) cos(j theta),
+    eta - h = (1/k) sum E_j cos(j theta), theta = k x - omega t + phase.
+    """
+
+    height: float
+    period: float
+    depth: float
+    g: float
+    n: int
+    k: float
+    wavelength: float
+    celerity: float
+    ubar: float  # mean fluid speed in the frame of the wave (v1912: uMean)
+    current: str  # "eulerian" (c_E = 0) or "mass_flux" (c_S = 0)
+    B: np.ndarray
+    E: np.ndarray
+    eta_nodes: np.ndarray  # surface height above the bed at x = 0 .. L/2 (n + 1 nodes)
+    info: dict = field(default_factory=dict)
+
+    def eta(self, theta) -> np.ndarray:
+        """Surface elevation above the mean level [m] at phase theta."""
+        theta = np.asarray(theta, float)
+        j = np.arange(1, self.n + 1)
+        return (self.E[None, :] * np.cos(np.multiply.outer(theta.ravel(), j))).sum(1).reshape(theta.shape) / self.k
+
+    def velocity(self, theta, z) -> tuple[np.ndarray, np.ndarray]:
+        """(u, w) in the fixed frame at phase theta, height z above the bed."""
+        theta, z = np.broadcast_arrays(np.asarray(theta, float), np.asarray(z, float))
+        j = np.arange(1, self.n + 1)
+        kh = self.k * self.depth
+        a = np.multiply.outer(z.ravel(), j) * self.k
+        th = np.multiply.outer(theta.ravel(), j)
+        s = math.sqrt(self.g / self.k)
+        cj = np.cosh(j * kh)
+        u = self.celerity - self.ubar + s * (j * self.B * np.cosh(a) / cj * np.cos(th)).sum(1)
+        w = s * (j * self.B * np.sinh(a) / cj * np.sin(th)).sum(1)
+        return u.reshape(z.shape), w.reshape(z.shape)
+
+
+def _residual(z: np.ndarray, N: int, H_d: float, tau: float, current: str) -> np.ndarray:
+    """Rienecker & Fenton's equations, all in units of k and g (Fenton 1988).
+
+    z = [kd, k eta_0..k eta_N, B_1..B_N, ubar', c', Q', R'] (primes: scaled by sqrt(g/k),
+    sqrt(g/k^3), g/k). Collocation at x_m = m L / (2N) from crest (m = 0) to trough (m = N).
+    """
+    kd = z[0]
+    eta = z[1:N + 2]
+    B = z[N + 2:2 * N + 2]
+    ub, c, Q, R = z[2 * N + 2:2 * N + 6]
+    m = np.arange(N + 1)
+    j = np.arange(1, N + 1)
+    cosjm = np.cos(np.outer(m, j) * math.pi / N)
+    sinjm = np.sin(np.outer(m, j) * math.pi / N)
+    # sinh(j eta)/cosh(j kd) without overflow: exp(j (eta - kd)) * (1 - exp(-2 j eta)) / (1 + exp(-2 j kd))
+    je = np.outer(eta, j)
+    jd = j * kd
+    S = np.exp(je - jd) * (1 - np.exp(-2 * je)) / (1 + np.exp(-2 * jd))
+    C = np.exp(je - jd) * (1 + np.exp(-2 * je)) / (1 + np.exp(-2 * jd))
+    psi = -ub * eta + (S * cosjm) @ B + Q
+    u = -ub + (C * cosjm) @ (j * B)
+    v = (S * sinjm) @ (j * B)
+    bern = 0.5 * (u ** 2 + v ** 2) + eta - R
+    w = np.ones(N + 1)
+    w[0] = w[-1] = 0.5
+    mean = (w @ eta) / N - kd
+    hgt = eta[0] - eta[-1] - H_d * kd
+    per = c * tau * math.sqrt(kd) - 2 * math.pi
+    cur = (c - ub) if current == "eulerian" else (c - Q / kd)
+    return np.concatenate([psi, bern, [mean, hgt, per, cur]])
+
+
+def _newton(f, z: np.ndarray, tol: float = 1e-12, max_iter: int = 30) -> tuple[np.ndarray, bool]:
+    """Newton's method with a forward-difference Jacobian (Fenton's choice); (z, converged)."""
+    with np.errstate(all="ignore"):
+        return _newton_loop(f, z, tol, max_iter)
+
+
+def _newton_loop(f, z, tol, max_iter):
+    for _ in range(max_iter):
+        r = f(z)
+        if not np.all(np.isfinite(r)):
+            return z, False
+        J = np.empty((len(r), len(z)))
+        for i in range(len(z)):
+            dz = 1e-7 * max(1.0, abs(z[i]))
+            zz = z.copy()
+            zz[i] += dz
+            J[:, i] = (f(zz) - r) / dz
+        try:
+            d = np.linalg.solve(J, -r)
+        except np.linalg.LinAlgError:
+            return z, False
+        if not np.all(np.isfinite(d)) or z[0] + d[0] <= 0:
+            return z, False
+        z = z + d
+        if np.abs(d).max() < tol:
+            r = f(z)
+            return z, bool(np.all(np.isfinite(r)) and np.abs(r).max() < 1e-9)
+    return z, False
+
+
+@functools.lru_cache(maxsize=32)  # the same wave is solved once per process (case writer, checks, tests)
+def stream_function(height: float, period: float, depth: float, g: float = 9.81, n: int | None = None,
+                    current: str = "mass_flux", cap: bool = False) -> StreamFunctionWave:
+    """Solve Fenton's Fourier approximation for the steady wave (H, T, h).
+
+    ``current``: ``"mass_flux"`` (zero mean mass flux, c_S = 0: a closed flume, the
+    inlet puts no net volume into the domain) or ``"eulerian"`` (no mean current at a
+    fixed point, c_E = 0). ``n`` Fourier terms (default from H / H_break: 12 to 32).
+    The height is raised from a small linear wave in steps (Newton from the previous
+    solution, extrapolated; the step halves where Newton fails). Raises ValueError when
+    no solution is found: the wave is higher than the highest steady wave of that period
+    and depth (Williams 1981; about H_break of :func:`breaking_height`); with ``cap`` it
+    returns the highest wave reached instead (``height`` is then that wave's, and
+    ``info["capped_from"]`` the height asked for).
+    """
+    H, T, h = float(height), float(period), float(depth)
+    hb = breaking_height(T, h, g)
+    frac = H / hb
+    if n is None:
+        n = int(min(32, max(12, round(12 + 30 * max(0.0, frac - 0.3)))))
+    N = int(n)
+    tau = T * math.sqrt(g / h)
+    k0 = dispersion_k(T, h, g)
+    kd0 = k0 * h
+    H_d = H / h
+    kH = 0.05 * H_d * kd0
+    eta = kd0 + 0.5 * kH * np.cos(np.arange(N + 1) * math.pi / N)
+    B = np.zeros(N)
+    B[0] = 0.5 * kH / math.sqrt(math.tanh(kd0))
+    c = math.sqrt(math.tanh(kd0))
+    z = np.concatenate([[kd0], eta, B, [c, c, c * kd0, 0.5 * c ** 2 + kd0]])
+    hd, step = 0.05 * H_d, 0.05 * H_d
+    z, ok = _newton(lambda x: _residual(x, N, hd, tau, current), z)
+    prev = None
+    while ok and hd < H_d:
+        target = min(H_d, hd + step)
+        guess = z if prev is None else z + (z - prev[0]) * (target - hd) / (hd - prev[1])
+        zn, ok_n = _newton(lambda x: _residual(x, N, target, tau, current), guess)
+        if ok_n:
+            prev, z, hd = (z, hd), zn, target
+            step = min(1.5 * step, 0.1 * H_d)
+        else:
+            step *= 0.5
+            if step < 2e-3 * H_d:
+                ok = False
+    capped = None
+    if not ok and cap and hd < H_d:
+        capped, H, H_d = H, hd * h, hd
+    elif not ok:
+        raise ValueError(f"no steady wave of H = {H:.4g} m, T = {T:.4g} s in h = {h:.4g} m (Fenton's Fourier "
+                         f"method, {N} terms, reached H = {hd * h:.4g} m): higher than the highest steady wave "
+                         f"(about {hb:.3g} m: Williams 1981, Fenton 1990)")
+    kd = z[0]
+    k = kd / h
+    eta = z[1:N + 2]
+    B = z[N + 2:2 * N + 2]
+    ub, c, Q, R = z[2 * N + 2:2 * N + 6]
+    m = np.arange(N + 1)
+    j = np.arange(1, N + 1)
+    w = np.ones(N + 1)
+    w[0] = w[-1] = 0.5
+    E = (2.0 / N) * (np.cos(np.outer(j, m) * math.pi / N) @ (w * eta))
+    E[-1] *= 0.5
+    sg = math.sqrt(g / k)
+    info = {"H_over_break": H / hb, "break_height": hb,
+            "residual": float(np.abs(_residual(z, N, H_d, tau, current)).max()),
+            "last_over_first_E": float(abs(E[-1] / E[0])), "c_E": float((c - ub) * sg), "c_S": float((c - Q / kd) * sg),
+            "Q": float(Q * math.sqrt(g / k ** 3)), "R": float(R * g / k), "linear_wavelength": 2 * math.pi / k0,
+            "capped_from": capped}
+    return StreamFunctionWave(H, T, h, g, N, k, 2 * math.pi / k, c * sg, ub * sg, current, B, E, eta / k, info)
+
+
+# ------------------------------------------------------------------ waveProperties
+@dataclass
+class InletWave:
+    """What the inlet patch gets: the waveProperties entry and a description of the choice."""
+
+    model: str
+    reason: str
+    entry: dict  # the patch's dictionary in constant/waveProperties
+    target_height: float
+    depth: float
+    period: float | None
+    info: dict = field(default_factory=dict)
+
+
+def inlet_wave(wave, g: float, x0: float, options: dict, alpha: str = "alpha.water") -> InletWave:
+    """The ``waveProperties`` entry of the inlet patch for a case's ``wave`` block.
+
+    Raises ValueError (with the YAML key first: ``key: message``) for what cannot be written.
+    """
+    kind, w = wave.kind, wave.spec
+    forced = options.get("wave_model") or "auto"
+    absorb = bool(options.get("wave_absorption", True))
+    base = {"alpha": alpha, "waveModel": None, "nPaddle": 1, "waveHeight": float(w.height), "waveAngle": 0.0}
+    if kind == "regular_piston":
+        H, T, h = float(w.height), float(w.period), float(w.depth)
+        sf = None
+        if forced == "auto":
+            model, reason, sf = choose_regular_model(H, T, h, g)
+        elif forced in REGULAR_MODELS:
+            model, reason = forced, "forced by solver.openfoam.wave_model"
+        else:
+            raise ValueError(f"solver.openfoam.wave_model: {forced!r} is not a regular-wave model of v1912 "
+                             f"({', '.join(REGULAR_MODELS)}, or auto)")
+        k = dispersion_k(T, h, g)
+        entry = dict(base, waveModel=model, rampTime=float(w.ramp * T), activeAbsorption=absorb, wavePeriod=T)
+        info = {"ursell": ursell(H, T, h, g), "break_height": breaking_height(T, h, g),
+                "linear_wavelength": 2 * math.pi / k}
+        kk = k
+        if model == "streamFunction":
+            sf = sf or stream_function(H, T, h, g, cap=True)
+            kk = sf.k
+            # zero mean flux through the inlet as v1912 evaluates it (a closed flume keeps its water): the
+            # uniform part c - uMean of the velocity makes up for the crest flux cut at the still level
+            q = inlet_mean_flux(sf)
+            entry.update(waveHeight=float(sf.height), uMean=float(sf.ubar + q / h), waveLength=float(sf.wavelength),
+                         Bjs=[float(b) for b in sf.B], Ejs=[float(e) for e in sf.E])
+            info.update(inlet_flux_uncorrected=q, uMean_theory=float(sf.ubar))
+            if sf.info["capped_from"] is not None:
+                H = float(sf.height)
+                if forced != "auto":
+                    reason += (f"; H = {sf.info['capped_from']:.4g} m is higher than the highest steady wave: the "
+                               f"inlet makes the highest one found, H = {H:.4g} m")
+            info.update(stream_function_terms=sf.n, wavelength=sf.wavelength, celerity=sf.celerity,
+                        crest=float(sf.eta(0.0)), trough=float(sf.eta(math.pi)),
+                        **{f"sf_{a}": b for a, b in sf.info.items()})
+        if model != "cnoidal":
+            # crest at x0 when the piston velocity peaks (t = 0 mod T): theta = k x - omega t + phase = -omega t
+            # at x = x0 (the piston's progressive wave is in phase with its velocity). v1912's cnoidal has no phase.
+            entry["wavePhase"] = float(math.remainder(-kk * x0, 2 * math.pi)) + 0.0  # + 0.0: no "-0"
+        if w.start > 0:
+            raise ValueError(f"wave.{kind}.start: the v1912 inlet ramps its wave up from t = 0; a delayed start "
+                             f"({w.start} s) is not written for OpenFOAM")
+        return InletWave(model, reason, entry, H, h, T, info)
+    if kind == "solitary_piston":
+        # v1912's solitary models (Boussinesq, Grimshaw, McCowan) cannot be used in this build: the
+        # solitaryWaveModel constructor computes its x0 from waveAngle before reading it (undefined
+        # behaviour): Boussinesq and McCowan stop with SIGSEGV / SIGFPE (the v1912 tutorial
+        # waves/solitary too), Grimshaw runs with x0 = 4.7e-310. The inlet instead imposes the SPH
+        # paddle's own forcing at x0 through timeVaryingMappedFixedValue: :func:`solitary_inlet_series`.
+        if forced != "auto":
+            raise ValueError(f"solver.openfoam.wave_model: {forced!r}: v1912's solitary wave models are broken in "
+                             "this build (docs/openfoam.md, Waves); leave it auto")
+        H, h = float(w.height), float(w.depth)
+        c = math.sqrt(g * (H + h))
+        reason = ("solitary wave: the Goring paddle's velocity U(t) over the depth and the level h U / (c - U) at x0 "
+                  "(timeVaryingMappedFixedValue; v1912's solitary models are broken in this build)")
+        return InletWave(GORING_INLET, reason, {}, H, h, None, {"celerity": c})
+    raise ValueError(f"wave.{kind}: not written for OpenFOAM (the v1912 inlet makes regular_piston and "
+                     "solitary_piston waves only)")
+
+
+def solitary_inlet_series(motion, height: float, depth: float, g: float, t_end: float, dt: float):
+    """(times, U, eta) at the inlet for a Goring solitary wave: the paddle's velocity U(t) (the
+    depth-averaged velocity of the target wave, Goring 1978: U = c eta / (h + eta)) and the level
+    that goes with it, eta = h U / (c - U), c = sqrt(g (h + H)). Sampled every ``dt`` while the
+    paddle moves, then one still entry beyond ``t_end`` (the mapped boundary condition
+    interpolates linearly in time)."""
+    c = math.sqrt(g * (height + depth))
+    t_move = float(motion.t[-1])
+    n = int(math.ceil(min(t_move, t_end) / dt))
+    t = np.linspace(0.0, n * dt, n + 1)
+    U = np.interp(t, motion.t, motion.u, right=0.0)
+    U = np.clip(U, 0.0, 0.9 * c)
+    eta = depth * U / (c - U)
+    t = np.append(t, max(t_end, t[-1]) + 1.0)
+    return t, np.append(U, 0.0), np.append(eta, 0.0)
+
+
+def wave_properties(patch: str, inlet: InletWave, depth_ref: float) -> dict:
+    """The body of constant/waveProperties: one entry for the inlet patch."""
+    entry = dict(inlet.entry)
+    entry["waterDepthRef"] = float(depth_ref)
+    return {patch: entry}
+
+
+# ------------------------------------------------------------------ wave analysis
+def zero_crossing_waves(t, eta, t0: float = -np.inf, t1: float = np.inf, mean: float | None = None):
+    """Individual waves of a record by zero up-crossing analysis over [t0, t1].
+
+    The record is taken relative to ``mean`` (default: its mean over the window); a
+    wave runs from one up-crossing to the next (crossing times linearly interpolated),
+    both inside the window. Returns a list of dicts: start, end, period, crest, trough,
+    height (crest - trough), crest_time.
+    """
+    t = np.asarray(t, float)
+    e = np.asarray(eta, float)
+    m = (t >= t0) & (t <= t1) & np.isfinite(e)
+    t, e = t[m], e[m]
+    if len(t) < 3:
+        return []
+    ref = float(e.mean()) if mean is None else float(mean)
+    d = e - ref
+    up = np.nonzero((d[:-1] < 0) & (d[1:] >= 0))[0]
+    tc = t[up] - d[up] * (t[up + 1] - t[up]) / (d[up + 1] - d[up])
+    out = []
+    for a, b, ta, tb in zip(up[:-1], up[1:], tc[:-1], tc[1:]):
+        seg = slice(a + 1, b + 1)
+        k = int(np.argmax(d[seg]))
+        out.append({"start": float(ta), "end": float(tb), "period": float(tb - ta), "crest": float(d[seg].max()),
+                    "trough": float(d[seg].min()), "height": float(d[seg].max() - d[seg].min()),
+                    "crest_time": float(t[seg][k])})
+    return out
