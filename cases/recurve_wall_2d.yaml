@@ -43,6 +43,12 @@
 #     lip details are below that spacing).
 #   Full resolution (the thesis): dp = 0.025 m (476,768 fluid + 15,921 boundary particles here; the
 #     thesis 502,083), time.end = 60 s (the thesis ran 30 s to 100 s of physical time).
+#   OpenFOAM (coarse): --only openfoam --set resolution.dp=0.25 --set time.end=40 (14,856 cells of
+#     0.25 m, stepped orthogonal mesh of the profile; the mesh starts at x0 = -45 m, where the v1912 wave
+#     inlet replaces the paddle, with active absorption). H = 4.5 m is above the highest steady wave of
+#     T = 7 s in 6.5 m (Fenton's Fourier method reaches 4.333 m; Miche's formula above uses the linear
+#     wavelength and overstates the limit): the inlet makes that 4.333 m stream-function wave (log warning).
+#     SPH vs OpenFOAM at this setting: docs/validation.md. Smoke test: dp = 0.5, time.end = 3.
 schema_version: 1
 name: recurve_wall_2d
 description: Regular storm waves on a recurve seawall (Anchorsholme, thesis case 6)
