@@ -2,7 +2,7 @@
 
 Reads only files (numpy), so it works on a finished, an interrupted or a recorded
 case directory alike. What each column means comes from ``tsunamicase.json``
-(written by :mod:`casewriter`):
+(written by :func:`sampling.write_functions`):
 
 * ``postProcessing/pressure_<patch>/<t0>/p`` (patchProbes) and
   ``postProcessing/pressure_interior/<t0>/p`` (probes): raw ``p`` per sampling

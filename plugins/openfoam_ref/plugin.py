@@ -20,6 +20,7 @@ from tsunamicase.plugin_api import STATUS_COMPLETED, STATUS_INTERRUPTED, Plugin,
 
 from . import __version__
 from . import casewriter as cw
+from . import sampling
 from .parser import parse_case
 from .runner import require, run_solver, run_tool
 
@@ -52,7 +53,7 @@ class OpenFOAMPlugin(Plugin):
         if info.mesh_kind == "blockmesh":
             run_tool(case_dir, "blockMesh")
         cw.write_fields_for_mesh(case_dir, scene, info)
-        info = cw.write_functions(scene, case_dir, opts, info, grid)
+        info = sampling.write_functions(scene, case_dir, opts, info, grid)
         run_tool(case_dir, "setFields")
         n_proc = int(ctx.threads or opts.get("threads") or 1)
         ctx.log.info("openfoam: %d cells, %d pressure probes, %d gauges, %d surfaces; interFoam on %d process%s",

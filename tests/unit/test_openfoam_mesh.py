@@ -15,6 +15,7 @@ from tsunamicase.caseio import load_case
 from tsunamicase.scene import resolve
 from tsunamicase_openfoam import casewriter as cw
 from tsunamicase_openfoam import mesh as M
+from tsunamicase_openfoam import sampling
 from tsunamicase_openfoam.foamdict import read_foam_file
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -99,25 +100,26 @@ def test_castellated_3d_box(tmp_path):
 def test_bracket_interpolation_weights():
     cen = np.array([[3.22, 0.01], [3.22, 0.03], [3.22, 0.05], [3.22, 0.07]])
     n = np.array([-1.0, 0.0])
-    assert cw._bracket_2d(cen, np.array([3.22, 0.04]), n, 0.02) == [(1, pytest.approx(0.5)), (2, pytest.approx(0.5))]
-    assert cw._bracket_2d(cen, np.array([3.22, 0.035]), n, 0.02) == [(1, pytest.approx(0.75)),
-                                                                   (2, pytest.approx(0.25))]
-    assert cw._bracket_2d(cen, np.array([3.22, 0.05]), n, 0.02) == [(2, 1.0)]
-    assert cw._bracket_2d(cen, np.array([3.22, 0.0]), n, 0.02) == [(0, 1.0)]  # beyond the end: nearest
+    assert sampling._bracket_2d(cen, np.array([3.22, 0.04]), n, 0.02) == [(1, pytest.approx(0.5)),
+                                                                         (2, pytest.approx(0.5))]
+    assert sampling._bracket_2d(cen, np.array([3.22, 0.035]), n, 0.02) == [(1, pytest.approx(0.75)),
+                                                                          (2, pytest.approx(0.25))]
+    assert sampling._bracket_2d(cen, np.array([3.22, 0.05]), n, 0.02) == [(2, 1.0)]
+    assert sampling._bracket_2d(cen, np.array([3.22, 0.0]), n, 0.02) == [(0, 1.0)]  # beyond the end: nearest
 
 
 def test_bracket_interpolation_3d():
     ys, zs = np.meshgrid([0.35, 0.45, 0.55, 0.65], [0.05, 0.15, 0.25], indexing="ij")
     cen = np.stack([np.full(ys.size, 1.0), ys.ravel(), zs.ravel()], 1)
     n = np.array([-1.0, 0.0, 0.0])
-    picks = dict(cw._bracket_3d(cen, np.array([1.0, 0.5, 0.1]), n, 0.1))
+    picks = dict(sampling._bracket_3d(cen, np.array([1.0, 0.5, 0.1]), n, 0.1))
     assert sum(picks.values()) == pytest.approx(1.0)
     assert np.allclose(sum(w * cen[j] for j, w in picks.items()), [1.0, 0.5, 0.1])
     # below the last row along z: the edge row, still interpolated along y
-    picks = dict(cw._bracket_3d(cen, np.array([1.0, 0.4, 0.01]), n, 0.1))
+    picks = dict(sampling._bracket_3d(cen, np.array([1.0, 0.4, 0.01]), n, 0.1))
     assert np.allclose(sum(w * cen[j] for j, w in picks.items()), [1.0, 0.4, 0.05])
     # a face not aligned with the grid: the nearest face
-    assert cw._bracket_3d(cen, np.array([1.0, 0.3, 0.06]), np.array([-0.7, 0.7, 0.0]), 0.1) == [(0, 1.0)]
+    assert sampling._bracket_3d(cen, np.array([1.0, 0.3, 0.06]), np.array([-0.7, 0.7, 0.0]), 0.1) == [(0, 1.0)]
 
 
 def test_recurve_profile_castellated(tmp_path):
@@ -152,7 +154,7 @@ def test_functions_place_probes_on_faces(tmp_path):
     sc = _scene(DATA / "wallbed.yaml")
     info, grid = cw.write_case(sc, tmp_path, {})
     cw.write_fields_for_mesh(tmp_path)
-    info = cw.write_functions(sc, tmp_path, {}, info, grid)
+    info = sampling.write_functions(sc, tmp_path, {}, info, grid)
     fos = read_foam_file(tmp_path / "system" / "controlDict")["functions"]
     assert fos["pressure_wall_front"]["type"] == "patchProbes" and fos["pressure_wall_front"]["patch"] == "wall_front"
     assert fos["force_wall_front"]["patches"] == ["wall_front"]

@@ -32,7 +32,9 @@ import pytest
 from tsunamicase.caseio import load_case
 from tsunamicase.scene import resolve
 from tsunamicase_openfoam import casewriter as cw
+from tsunamicase_openfoam import checks
 from tsunamicase_openfoam import mesh as M
+from tsunamicase_openfoam import streamfunction as SF
 from tsunamicase_openfoam import waves as W
 from tsunamicase_openfoam.foamdict import dumps, loads, read_foam_file, read_raw_list, write_raw_list
 
@@ -52,7 +54,7 @@ def _scene(path, sets=()):
 
 
 def test_stream_function_reproduces_the_v1912_tutorial():
-    sf = W.stream_function(0.1517, 3.017, 0.4046, 9.81, n=10, current="eulerian")
+    sf = SF.stream_function(0.1517, 3.017, 0.4046, 9.81, n=10, current="eulerian")
     assert sf.wavelength == pytest.approx(TUTORIAL["waveLength"], rel=1e-4)
     assert sf.ubar == pytest.approx(TUTORIAL["uMean"], rel=1e-4)
     assert sf.B[:3] == pytest.approx(TUTORIAL["Bjs"], rel=5e-4)
@@ -62,7 +64,7 @@ def test_stream_function_reproduces_the_v1912_tutorial():
 @pytest.mark.parametrize("current", ["mass_flux", "eulerian"])
 def test_stream_function_is_the_wave_asked_for(current):
     H, T, h = 3.0, 7.0, 6.5
-    sf = W.stream_function(H, T, h, current=current)
+    sf = SF.stream_function(H, T, h, current=current)
     theta = np.linspace(0, 2 * np.pi, 2001)[:-1]
     eta = sf.eta(theta)
     assert eta.max() - eta.min() == pytest.approx(H, rel=1e-9)
@@ -81,7 +83,7 @@ def test_stream_function_is_the_wave_asked_for(current):
 
 def test_the_highest_wave_has_no_steady_solution():
     with pytest.raises(ValueError, match="highest steady wave"):
-        W.stream_function(4.5, 7.0, 6.5)
+        SF.stream_function(4.5, 7.0, 6.5)
 
 
 def test_model_follows_the_wave():
@@ -127,7 +129,7 @@ def test_recurve_inlet_is_the_highest_steady_wave_at_x0(tmp_path):
     sc, info, grid = _written(tmp_path, CASES / "recurve_wall_2d.yaml", ["resolution.dp=0.5"])
     e = read_foam_file(tmp_path / "constant" / "waveProperties")[M.INLET]
     assert (e["waveModel"], e["wavePeriod"], e["waterDepthRef"], e["rampTime"]) == ("streamFunction", 7.0, 6.5, 14.0)
-    sf = W.stream_function(4.5, 7.0, 6.5, cap=True)
+    sf = SF.stream_function(4.5, 7.0, 6.5, cap=True)
     assert e["waveHeight"] == pytest.approx(sf.height) and e["waveHeight"] < 4.5
     assert info.wave["sf_capped_from"] == 4.5 and info.wave["height"] == e["waveHeight"]
     # uMean: zero mean flux through the inlet as v1912 evaluates it (the crest's flux is cut at the still level:
@@ -144,7 +146,7 @@ def test_stream_function_entry_and_phase(tmp_path):
     sc, info, _ = _written(tmp_path, CASES / "recurve_wall_2d.yaml", ["resolution.dp=0.5", *sets])
     e = read_foam_file(tmp_path / "constant" / "waveProperties")[M.INLET]
     assert e["waveModel"] == "streamFunction" and len(e["Bjs"]) == len(e["Ejs"]) >= 12
-    sf = W.stream_function(3.0, 7.0, 6.5)
+    sf = SF.stream_function(3.0, 7.0, 6.5)
     assert e["waveLength"] == pytest.approx(sf.wavelength)
     assert e["uMean"] == pytest.approx(sf.ubar + W.inlet_mean_flux(sf) / 6.5)
     # crest at x0 = -45 m at t = 0: k x0 + phase = 0 (mod 2 pi)
@@ -216,25 +218,25 @@ def test_foamdictionary_reads_wave_properties(tmp_path):
 def test_bad_wave_input_names_its_key(sets, key):
     sc = _scene(CASES / "recurve_wall_2d.yaml", ["resolution.dp=0.5", *sets])
     loaded = load_case(CASES / "recurve_wall_2d.yaml", ["resolution.dp=0.5", *sets])
-    problems = cw.check_input(sc, frozenset(), loaded.spec.solver.openfoam.model_dump())
+    problems = checks.check_input(sc, frozenset(), loaded.spec.solver.openfoam.model_dump())
     assert [k for k, _ in problems] == [key]
 
 
 def test_v1912_solitary_models_are_refused_with_the_key():
     sc = _scene(SOLITARY, ["solver.openfoam.wave_model=Boussinesq"])
-    problems = cw.check_input(sc, frozenset(), {"wave_model": "Boussinesq"})
+    problems = checks.check_input(sc, frozenset(), {"wave_model": "Boussinesq"})
     assert [k for k, _ in problems] == ["solver.openfoam.wave_model"] and "broken" in problems[0][1]
 
 
 def test_irregular_waves_are_refused_with_the_key():
     sc = _scene(CASES / "recurve_wall_irregular_2d.yaml", ["resolution.dp=0.5"])
-    problems = cw.check_input(sc, frozenset(), {})
+    problems = checks.check_input(sc, frozenset(), {})
     assert problems and problems[0][0] == "wave.irregular_piston"
 
 
 def test_recurve_case_passes_the_checks():
     sc = _scene(CASES / "recurve_wall_2d.yaml", ["resolution.dp=0.25"])
-    assert cw.check_input(sc, frozenset(), {}) == []
+    assert checks.check_input(sc, frozenset(), {}) == []
 
 
 def test_zero_crossing_waves():

@@ -9,6 +9,7 @@ from pathlib import Path
 from tsunamicase.caseio import load_case
 from tsunamicase.scene import resolve
 from tsunamicase_openfoam import casewriter as cw
+from tsunamicase_openfoam import sampling
 from tsunamicase_openfoam.runner import run_solver, run_tool
 
 HERE = Path(__file__).parent
@@ -20,7 +21,7 @@ def main():
         case = Path(tmp) / "case"
         info, grid = cw.write_case(scene, case, {})
         cw.write_fields_for_mesh(case)
-        info = cw.write_functions(scene, case, {}, info, grid)
+        info = sampling.write_functions(scene, case, {}, info, grid)
         run_tool(case, "setFields")
         out = run_solver(case, 1, t_end=scene.t_end)
         print(out.status, round(out.wall_time_s, 2), "s")
