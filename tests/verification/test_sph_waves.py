@@ -1,0 +1,135 @@
+"""SPH piston waves against theory: a solitary wave (Goring 1978) and regular waves in constant depth.
+
+Solitary wave (cases/solitary_flat_2d.yaml, h0 = 0.4 m, h0/dp = 40): the crest height at three
+gauges 1, 2 and 3 m from the paddle against the target H, the celerity against sqrt(g (h0 + H)),
+and the time series over the crest against H sech^2(k c (t - t_c)), k = sqrt(3 H / (4 h0^3)).
+Regular waves (the same flume, Biesel piston transfer): the mean zero-up-crossing height after the
+ramp and before the end wall's reflection returns, against the target. Tolerances are the
+issue's (5 % height, 3 % celerity, 10 % profile; 10 % regular height); the measured values are
+written beside each (docs/validation.md has the tables).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from tests.sph_runs import run_cached
+from tsunamicase.waves_check import dispersion_k
+
+G = 9.81
+H0 = 0.4
+
+
+def crest(t, eta):
+    """Time and height of the crest: the largest sample refined by a parabola through its neighbours."""
+    i = int(np.argmax(eta))
+    if 0 < i < len(eta) - 1:
+        a, b, c = eta[i - 1], eta[i], eta[i + 1]
+        den = a - 2.0 * b + c
+        off = 0.5 * (a - c) / den if den != 0.0 else 0.0
+        return t[i] + off * (t[1] - t[0]), b - 0.25 * (a - c) * off
+    return t[i], eta[i]
+
+
+def front_time(t, eta, level):
+    """First time the rising front reaches ``level`` (linear between samples)."""
+    i = int(np.argmax(eta >= level))
+    return float(t[i - 1] + (level - eta[i - 1]) / (eta[i] - eta[i - 1]) * (t[i] - t[i - 1]))
+
+
+def solitary_errors(ds, H):
+    t = ds.time.values
+    x = ds.gauge_position.values[:, 0]
+    c_th = np.sqrt(G * (H0 + H))
+    k = np.sqrt(3.0 * H / (4.0 * H0 ** 3))
+    heights, profile, tc = [], [], []  # tc: when the front passes H/2 (the flat crest's time is ill-defined)
+    for j in range(len(x)):
+        eta = ds.elevation.values[:, j]
+        t_peak, h = crest(t, eta)
+        heights.append(h)
+        tc.append(front_time(t, eta, 0.5 * H))
+        shape = H / np.cosh(k * c_th * (t - t_peak)) ** 2
+        over = shape > 0.5 * H
+        profile.append(np.abs(eta[over] - shape[over]).max() / H)
+    celerity = np.polyfit(tc, x, 1)[0]
+    return np.array(heights) / H - 1.0, celerity / c_th - 1.0, np.array(profile)
+
+
+@pytest.fixture(scope="module")
+def solitary(tmp_path_factory):
+    out = {}
+    for ratio, sets in ((0.3, ()), (0.1, ("wave.solitary_piston.height=0.04", "time.end=4.6"))):
+        code, ds = run_cached("solitary_flat_2d.yaml", sets, str(tmp_path_factory.mktemp(f"sol{ratio}")))
+        assert code == 0
+        out[ratio] = ds
+    return out
+
+
+@pytest.mark.parametrize("ratio", [0.3, 0.1])
+def test_solitary_height_celerity_profile(solitary, ratio):
+    ds = solitary[ratio]
+    # the crest passed the last gauge at least 0.2 s before the run ends
+    assert float(ds.time[-1] - ds.time[int(np.argmax(ds.elevation.values[:, -1]))]) >= 0.2
+    dh, dc, prof = solitary_errors(ds, ratio * H0)
+    # measured (h0/dp = 40): H/h0 = 0.3: heights +3.4/-0.2/-1.9 %, celerity -2.2 %, profile 4.5/7.4/7.1 %
+    #                        H/h0 = 0.1: heights +2.1/+0.7/-2.1 %, celerity -0.4 %, profile 2.4/3.6/6.6 %
+    assert np.all(np.abs(dh) <= 0.05), dh
+    assert abs(dc) <= 0.03, dc
+    assert np.all(prof <= 0.10), prof
+
+
+def test_solitary_run_is_physical(solitary):
+    for ds in solitary.values():
+        assert int(ds.n_outside.max()) == 0
+        assert int(ds.n_through_walls.max()) == 0
+        assert float(ds.mass.max() - ds.mass.min()) == 0.0
+        assert float(ds.density_deviation_max.max()) < 0.03
+
+
+REGULAR = dict(height=0.06, period=1.2, ramp=2.0)  # kh = 1.30 at h0 = 0.4 m, H/L = 0.031
+
+
+def zero_upcrossing_heights(t, eta):
+    """Heights of the individual waves between successive zero up-crossings (linear in time)."""
+    s = np.signbit(eta)
+    up = np.nonzero(s[:-1] & ~s[1:])[0]
+    return np.array([eta[a:b + 1].max() - eta[a:b + 1].min() for a, b in zip(up[:-1], up[1:])])
+
+
+def regular_window(x_gauge, x0, x_wall, period, ramp, group_speed):
+    """Time window at a gauge with full-height waves: after the ramp's end has arrived (plus one
+    period) and before the end wall's reflection, travelling at the group speed, returns."""
+    start = ramp * period + (x_gauge - x0) / group_speed + period
+    end = ((x_wall - x0) + (x_wall - x_gauge)) / group_speed
+    return start, end
+
+
+@pytest.fixture(scope="module")
+def regular(tmp_path_factory):
+    w = REGULAR
+    sets = (f"wave={{regular_piston: {{height: {w['height']}, period: {w['period']}, depth: {H0}, x0: 0.1, "
+            f"ramp: {w['ramp']}, stroke_limit: 0.8}}}}", "resolution.dp=0.02", "time.end=9.0")
+    code, ds = run_cached("solitary_flat_2d.yaml", sets, str(tmp_path_factory.mktemp("regular")))
+    assert code == 0
+    return ds
+
+
+@pytest.mark.xfail(strict=True, reason="SPH regular waves come out 15-16 % below the Biesel target at 1 m from "
+                   "the paddle, at h0/dp = 20 and 40 alike (the solitary wave from the same paddle is within 3 %): "
+                   "not yet explained, see docs/validation.md")
+def test_regular_wave_height_after_ramp(regular):
+    ds = regular
+    w = REGULAR
+    k = dispersion_k(w["period"], H0)
+    c = 2 * np.pi / w["period"] / k
+    cg = 0.5 * c * (1 + 2 * k * H0 / np.sinh(2 * k * H0))
+    x = float(ds.gauge_position.sel(gauge="G1").values[0])
+    a, b = regular_window(x, 0.1, 6.0, w["period"], w["ramp"], cg)
+    t = ds.time.values
+    sel = (t >= a) & (t <= b)
+    heights = zero_upcrossing_heights(t[sel], ds.elevation.sel(gauge="G1").values[sel])
+    assert len(heights) >= 3
+    # measured 1 m from the paddle: h0/dp = 20 (this run): 0.051/0.054/0.048 m, mean -15 %;
+    # h0/dp = 40 (4 m tank, ramp 1 T): -16 %
+    assert abs(heights.mean() / w["height"] - 1.0) <= 0.10, heights
