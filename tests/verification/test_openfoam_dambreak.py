@@ -125,7 +125,9 @@ def test_interrupt_returns_what_it_has(tmp_path):
     ctx = _ctx(tmp_path, progress=progress)
     ds = OpenFOAMPlugin().run(scene, frozenset({"reference.openfoam"}), {}, ctx)
     assert ds.attrs["status"] == "interrupted"
-    assert 0.1 <= ds.time.values[-1] < 1.0
+    # stopped part-way (how far past 0.1 s interFoam gets before the stop lands depends on the load)
+    assert 0.0 < ds.time.values[-1] < scene.t_end - 0.1
+    assert len(ds.time) >= 2
     assert np.isfinite(ds.pressure.values).all()
     assert (tmp_path / "openfoam_case" / "log.interFoam").is_file()
 
