@@ -1,0 +1,103 @@
+"""Tables 5.2 and 5.3 of the reference study (THESIS_FACTS case 3) from cube_bore_3d run directories.
+
+    python benchmarks/cube_tables.py runs/cube_bore_3d [more run dirs ...] [--figure docs/figures/cube.png]
+
+For each run: yaw, H/h0 and aisle width read from the run's own case; the peak pressure on each
+cube face normalised by rho g h0 (raw, and of its 0.05 s moving mean, model scale),
+the face forces, and the wave/bore quantities of Table 5.3 (offshore maximum elevation over the
+gauges H1-H7, offshore maximum speed at U_off, onshore bore maximum depth at B1 and speed at U1).
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from tsunamicase.results import read_dataset
+
+THESIS_52 = {  # (aisle in D, H/h0) -> {yaw: P/(rho g h0)}, THESIS_FACTS Table 5.2
+    (2, 0.5): {0: 2.913, 30: 1.548, 45: 1.167, 60: 0.672}, (2, 0.3): {0: 2.459, 30: 0.942, 45: 0.537, 60: 0.377},
+    (2, 0.1): {0: 0.136, 30: 0.094, 45: 0.096, 60: 0.077}, (1, 0.5): {0: 3.036, 30: 2.018, 45: 1.539, 60: 0.928},
+    (1, 0.3): {0: 1.889, 30: 0.747, 45: 0.400, 60: 0.405}, (1, 0.1): {0: 0.293, 30: 0.117, 45: 0.075, 60: 0.087},
+}
+THESIS_53 = {  # H/h0 -> offshore max elevation, offshore max velocity, bore max height, bore max velocity
+    0.5: (0.70, 3.94, 0.32, 5.65), 0.3: (0.40, 2.13, 0.20, 4.05), 0.1: (0.15, 0.68, 0.11, 1.19)}
+SMOOTH_S = 0.05  # moving-mean window of the "smoothed" peak [s, model scale]
+
+
+def case_parameters(ds) -> dict:
+    case = yaml.safe_load(ds.attrs["case_yaml"])
+    sw = case["wave"]["solitary_piston"]
+    box = case["structures"][0]["box"]
+    tank = case["domain"]["tank"]
+    h0 = float(sw["depth"])
+    width = float(tank["max"][1]) - float(tank["min"][1])
+    aisle = (width - float(box["size"][1])) / 2.0
+    return dict(h0=h0, ratio=float(sw["height"]) / h0, yaw=float(box.get("yaw_deg", 0.0)),
+                aisle_D=aisle / float(box["size"][0]), rho=float(case.get("fluid", {}).get("density", 1000.0)),
+                g=float(case.get("fluid", {}).get("gravity", 9.81)))
+
+
+def face_peaks(ds, par) -> dict:
+    t = ds.time.values
+    out = {}
+    norm = par["rho"] * par["g"] * par["h0"]
+    for surf in ds.surface.values:
+        sel = ds.probe_surface.values == surf
+        p = ds.pressure.values[:, sel]
+        k = max(int(round(SMOOTH_S / (t[1] - t[0]))), 1)  # moving mean: no overshoot at the impact's rise
+        filt = np.array([np.convolve(p[:, j], np.ones(k) / k, mode="same").max() for j in range(p.shape[1])])
+        out[str(surf).split(".")[-1]] = (float(p.max()) / norm, float(filt.max()) / norm,
+                                         float(ds.force.sel(surface=surf).values.max()))
+    return out
+
+
+def bore_quantities(ds) -> tuple[float, float, float, float]:
+    """Offshore max elevation and speed; the onshore bore's depth and speed before the cube's reflection
+    reaches B1/U1 (0.5 m in front of the cube): up to 0.1 s after the front-face force passes 2 % of its peak."""
+    t = ds.time.values
+    off = [str(n) for n in ds.gauge.values if str(n).startswith("H")]
+    elev_off = float(ds.elevation.sel(gauge=off).values.max())
+    speed = np.linalg.norm(ds.velocity.values, axis=2)
+    vp = [str(n) for n in ds.vprobe.values]
+    u_off = float(speed[:, vp.index("U_off")].max())
+    f = ds.force.sel(surface=[s for s in ds.surface.values if str(s).endswith("front")][0]).values
+    before = t <= (t[int(np.argmax(f >= 0.02 * f.max()))] + 0.1 if f.max() > 0 else t[-1])
+    bore_h = float(ds.elevation.sel(gauge="B1").values[before].max())
+    u_on = float(speed[before, vp.index("U1")].max())
+    return elev_off, u_off, bore_h, u_on
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("runs", nargs="+", type=Path)
+    args = ap.parse_args()
+    print("| run | dp | yaw | H/h0 | aisle | face | P/(rho g h0) raw | 0.05 s mean | thesis | peak force [N] |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    rows53 = []
+    for d in args.runs:
+        ds = read_dataset(d / "sph.nc")
+        par = case_parameters(ds)
+        ref = THESIS_52.get((round(par["aisle_D"]), round(par["ratio"], 1)), {})
+        for face, (raw, filt, force) in face_peaks(ds, par).items():
+            thesis = ref.get(int(round(par["yaw"])), None) if face == "front" else (
+                ref.get(90 - int(round(par["yaw"])), None) if face == "right" and par["yaw"] else None)
+            print(f"| {d.name} | {ds.attrs['dp']} | {par['yaw']:g} | {par['ratio']:g} | {par['aisle_D']:g} D | {face} "
+                  f"| {raw:.3f} | {filt:.3f} | {'' if thesis is None else thesis} | {force:.4g} |")
+        rows53.append((d.name, par["ratio"], bore_quantities(ds)))
+    print()
+    print("| run | H/h0 | offshore max elevation [m] | offshore max speed [m/s] | onshore bore max depth [m] "
+          "| onshore bore max speed [m/s] |")
+    print("|---|---|---|---|---|---|")
+    for name, ratio, q in rows53:
+        th = THESIS_53.get(round(ratio, 1))
+        cells = [f"{v:.3g}" + (f" ({t})" if th else "") for v, t in zip(q, th or q)]
+        print(f"| {name} | {ratio:g} | " + " | ".join(cells) + " |")
+    print("\n(thesis values in brackets; thesis dp = 0.05 m)")
+
+
+if __name__ == "__main__":
+    main()
