@@ -27,6 +27,10 @@
 # Settings:
 #   CI (smoke test): --set resolution.dp=0.2 --set time.end=0.1 (h0/dp = 5, ~2.5k fluid particles;
 #     validate warns that dp is coarser than a tenth of the cube: expected at this spacing).
+#   Coarse study run (docs/validation.md, and the load of cases/timber_house.yaml):
+#     --set resolution.dp=0.1 --set domain.tank.max.2=2.5 --set time.end=7.0 (80k particles, ~75 min on
+#     2 cores); at this h0/dp = 10, 0.4 % of the water slips through the floor in front of the piston
+#     during its stroke (n_through_walls; an open problem, the 2-D flumes lose none).
 #   Full resolution (the thesis): dp = 0.05 m (L/20; 160,200 fluid and 383,216 boundary particles at
 #     aisle D, ~267k fluid at 2D; the 5 m tall walls hold most of the boundary particles:
 #     --set domain.tank.max.2=2.5 leaves 224k if the splash stays below 2.5 m), time.end = 12 s
