@@ -56,19 +56,15 @@ def solitary_errors(ds, H):
     return np.array(heights) / H - 1.0, celerity / c_th - 1.0, np.array(profile)
 
 
-@pytest.fixture(scope="module")
-def solitary(tmp_path_factory):
-    out = {}
-    for ratio, sets in ((0.3, ()), (0.1, ("wave.solitary_piston.height=0.04", "time.end=4.6"))):
-        code, ds = run_cached("solitary_flat_2d.yaml", sets, str(tmp_path_factory.mktemp(f"sol{ratio}")))
-        assert code == 0
-        out[ratio] = ds
-    return out
+SOLITARY_RUNS = {0.3: (), 0.1: ("wave.solitary_piston.height=0.04", "time.end=4.6")}
 
 
+# one test per H/h0 holding all its checks: under pytest-xdist each test may land on another worker,
+# and a run shared by several tests would be made once per worker
 @pytest.mark.parametrize("ratio", [0.3, 0.1])
-def test_solitary_height_celerity_profile(solitary, ratio):
-    ds = solitary[ratio]
+def test_solitary_wave(ratio, tmp_path):
+    code, ds = run_cached("solitary_flat_2d.yaml", SOLITARY_RUNS[ratio], str(tmp_path))
+    assert code == 0
     # the crest passed the last gauge at least 0.2 s before the run ends
     assert float(ds.time[-1] - ds.time[int(np.argmax(ds.elevation.values[:, -1]))]) >= 0.2
     dh, dc, prof = solitary_errors(ds, ratio * H0)
@@ -77,14 +73,11 @@ def test_solitary_height_celerity_profile(solitary, ratio):
     assert np.all(np.abs(dh) <= 0.05), dh
     assert abs(dc) <= 0.03, dc
     assert np.all(prof <= 0.10), prof
-
-
-def test_solitary_run_is_physical(solitary):
-    for ds in solitary.values():
-        assert int(ds.n_outside.max()) == 0
-        assert int(ds.n_through_walls.max()) == 0
-        assert float(ds.mass.max() - ds.mass.min()) == 0.0
-        assert float(ds.density_deviation_max.max()) < 0.03
+    # and the run stayed physical
+    assert int(ds.n_outside.max()) == 0
+    assert int(ds.n_through_walls.max()) == 0
+    assert float(ds.mass.max() - ds.mass.min()) == 0.0
+    assert float(ds.density_deviation_max.max()) < 0.03
 
 
 REGULAR = dict(height=0.06, period=1.2, ramp=2.0)  # kh = 1.30 at h0 = 0.4 m, H/L = 0.031
@@ -105,22 +98,15 @@ def regular_window(x_gauge, x0, x_wall, period, ramp, group_speed):
     return start, end
 
 
-@pytest.fixture(scope="module")
-def regular(tmp_path_factory):
-    w = REGULAR
-    sets = (f"wave={{regular_piston: {{height: {w['height']}, period: {w['period']}, depth: {H0}, x0: 0.1, "
-            f"ramp: {w['ramp']}, stroke_limit: 0.8}}}}", "resolution.dp=0.02", "time.end=9.0")
-    code, ds = run_cached("solitary_flat_2d.yaml", sets, str(tmp_path_factory.mktemp("regular")))
-    assert code == 0
-    return ds
-
-
 @pytest.mark.xfail(strict=True, reason="SPH regular waves come out 15-16 % below the Biesel target at 1 m from "
                    "the paddle, at h0/dp = 20 and 40 alike (the solitary wave from the same paddle is within 3 %): "
                    "not yet explained, see docs/validation.md")
-def test_regular_wave_height_after_ramp(regular):
-    ds = regular
+def test_regular_wave_height_after_ramp(tmp_path):
     w = REGULAR
+    sets = (f"wave={{regular_piston: {{height: {w['height']}, period: {w['period']}, depth: {H0}, x0: 0.1, "
+            f"ramp: {w['ramp']}, stroke_limit: 0.8}}}}", "resolution.dp=0.02", "time.end=9.0")
+    code, ds = run_cached("solitary_flat_2d.yaml", sets, str(tmp_path))
+    assert code == 0
     k = dispersion_k(w["period"], H0)
     c = 2 * np.pi / w["period"] / k
     cg = 0.5 * c * (1 + 2 * k * H0 / np.sinh(2 * k * H0))
