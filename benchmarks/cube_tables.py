@@ -1,6 +1,6 @@
 """Tables 5.2 and 5.3 of the reference study (THESIS_FACTS case 3) from cube_bore_3d run directories.
 
-    python benchmarks/cube_tables.py runs/cube_bore_3d [more run dirs ...] [--figure docs/figures/cube.png]
+    python benchmarks/cube_tables.py runs/cube_bore_3d [more run dirs ...]
 
 For each run: yaw, H/h0 and aisle width read from the run's own case; the peak pressure on each
 cube face normalised by rho g h0 (raw, and of its 0.05 s moving mean, model scale),
@@ -45,10 +45,10 @@ def face_peaks(ds, par) -> dict:
     t = ds.time.values
     out = {}
     norm = par["rho"] * par["g"] * par["h0"]
+    k = max(int(round(SMOOTH_S / (t[1] - t[0]))), 1)  # moving mean: no overshoot at the impact's rise
     for surf in ds.surface.values:
         sel = ds.probe_surface.values == surf
         p = ds.pressure.values[:, sel]
-        k = max(int(round(SMOOTH_S / (t[1] - t[0]))), 1)  # moving mean: no overshoot at the impact's rise
         filt = np.array([np.convolve(p[:, j], np.ones(k) / k, mode="same").max() for j in range(p.shape[1])])
         out[str(surf).split(".")[-1]] = (float(p.max()) / norm, float(filt.max()) / norm,
                                          float(ds.force.sel(surface=surf).values.max()))
