@@ -31,7 +31,7 @@ import numpy as np
 import xarray as xr
 
 from tsunamicase.compare import lowpass
-from tsunamicase_openfoam.waves import zero_crossing_waves
+from tsunamicase.wave_records import zero_crossing_waves
 
 PROBES = [f"P{i}" for i in range(1, 14)]
 

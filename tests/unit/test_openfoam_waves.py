@@ -237,13 +237,3 @@ def test_irregular_waves_are_refused_with_the_key():
 def test_recurve_case_passes_the_checks():
     sc = _scene(CASES / "recurve_wall_2d.yaml", ["resolution.dp=0.25"])
     assert checks.check_input(sc, frozenset(), {}) == []
-
-
-def test_zero_crossing_waves():
-    t = np.linspace(0, 10, 2001)
-    eta = 0.3 * np.sin(2 * np.pi * t / 2.0) + 0.05 * np.cos(4 * np.pi * t / 2.0)
-    waves = W.zero_crossing_waves(t, eta, 1.0, 9.0, mean=0.0)
-    assert len(waves) == 3
-    for w in waves:
-        assert w["period"] == pytest.approx(2.0, abs=1e-3)
-        assert w["height"] == pytest.approx(eta.max() - eta.min(), rel=1e-3)

@@ -38,7 +38,7 @@ from tsunamicase.caseio import load_case
 from tsunamicase.results import read_dataset
 from tsunamicase.runner import run_case
 from tsunamicase_openfoam.foamdict import read_foam_file
-from tsunamicase_openfoam.waves import zero_crossing_waves
+from tsunamicase.wave_records import zero_crossing_waves
 
 pytestmark = [pytest.mark.openfoam,
               pytest.mark.skipif(shutil.which("interFoam") is None,
