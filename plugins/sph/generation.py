@@ -84,6 +84,11 @@ def generate(scene, h: float, layers: int, paddle: float | None = None, hydrosta
         behind_paddle = pts[:, 0] < paddle
     fixed_solid = outside | below_bed | in_struct
     open_ = ~(fixed_solid | behind_paddle)
+    if scene.bed is not None:
+        # the bed's boundary layers follow its polyline (bed_layers), not the lattice: a lattice
+        # slope is a staircase of dp steps that traps a thin swash on every tread; water sites
+        # closer than dp/2 to the bed line are dropped, as a flat floor keeps them
+        open_ &= bed_distance(scene, pts) >= 0.5 * dp * (1.0 - 1e-9)
 
     # fixed boundary: solid sites within `layers` lattice steps of a site the water could reach
     # (the region behind the paddle counts: the paddle slides over that floor and those walls)
@@ -91,6 +96,14 @@ def generate(scene, h: float, layers: int, paddle: float | None = None, hydrosta
     near = ndimage.binary_dilation(reach.reshape(shape), structure=np.ones((3,) * dim, bool),
                                    iterations=layers).ravel()
     bnd = fixed_solid & near
+    if scene.bed is not None:
+        # replaced by the aligned bed layers: every site under the bed line (the floor's included)
+        # within the tank's horizontal extent; the side walls keep their lattice columns
+        under = below_bed | (pts[:, -1] < lo[-1])
+        for d in range(dim - 1):
+            if d != scene.periodic_axis:
+                under &= (pts[:, d] >= lo[d]) & (pts[:, d] <= hi[d])
+        bnd &= ~(under & ~in_struct)
     tag = np.full(len(pts), -1, np.int8)
     tag[bnd] = TAG_TANK
     tag[bnd & in_struct] = TAG_STRUCTURE
@@ -130,10 +143,98 @@ def generate(scene, h: float, layers: int, paddle: float | None = None, hydrosta
         depth_b = np.clip(col_surface[keep] - out_pos[:, -1], 0.0, None)
         depth = np.where(kind == FLUID, depth_f, depth_b)
         rho = scene.rho0 * (1.0 + scene.rho0 * scene.g * depth / B) ** (1.0 / gamma)
-    mass = np.full(len(out_pos), scene.rho0 * dp ** dim)
-    info = {"n_fluid": int(fluid.sum()), "n_boundary": int(bnd.sum()), "layers": layers}
     gh = np.where(fluid[keep][:, None], 0.0, ghost[keep])
+    n_bnd = int(bnd.sum())
+    if scene.bed is not None:
+        bp, bg = bed_layers(scene, layers, axes)
+        if scene.structures:
+            inside = np.zeros(len(bp), bool)
+            for st in scene.structures:
+                if st.kind is not None:
+                    inside |= st.contains(bp)  # inside a structure on the bed: the structure's own sites
+            bp, bg = bp[~inside], bg[~inside]
+        b_rho = np.full(len(bp), scene.rho0)
+        if hydrostatic_c0 is not None:
+            depth = np.clip(_water_surface(scene, bp[:, 0]) - bp[:, -1], 0.0, None)
+            b_rho = scene.rho0 * (1.0 + scene.rho0 * scene.g * depth / B) ** (1.0 / gamma)
+        out_pos = np.concatenate([out_pos, bp])
+        kind = np.concatenate([kind, np.full(len(bp), BOUNDARY, np.int8)])
+        tags = np.concatenate([tags, np.full(len(bp), TAG_TANK, np.int8)])
+        rho = np.concatenate([rho, b_rho])
+        gh = np.concatenate([gh, bg])
+        n_bnd += len(bp)
+    mass = np.full(len(out_pos), scene.rho0 * dp ** dim)
+    info = {"n_fluid": int(fluid.sum()), "n_boundary": n_bnd, "layers": layers}
     return Particles(out_pos, kind, rho, mass, tags, gh, info)
+
+
+def bed_polyline(scene) -> np.ndarray:
+    """(x, z) vertices of the bed across the tank: the profile's vertices inside it and its two ends,
+    at the scene's bed_z (the profile clipped to the floor, held flat beyond its ends)."""
+    lo, hi = float(scene.tank_lo[0]), float(scene.tank_hi[0])
+    xs = np.unique(np.concatenate([[lo, hi], scene.bed[(scene.bed[:, 0] > lo) & (scene.bed[:, 0] < hi), 0]]))
+    return np.stack([xs, scene.bed_z(xs)], axis=1)
+
+
+def bed_layers(scene, layers: int, axes) -> tuple[np.ndarray, np.ndarray]:
+    """Boundary particles under the bed line: on each segment, sites (i + 1/2) ds along it (ds = its
+    length over the nearest whole number of dp) at (k + 1/2) dp below it, k < layers; in 3-D
+    repeated at the lattice's y sites inside the tank. Returns positions and ghost offsets (the
+    mirror across the segment)."""
+    dp, dim = scene.dp, scene.dim
+    poly = bed_polyline(scene)
+    pos, ghost = [], []
+    for (xa, za), (xb, zb) in zip(poly[:-1], poly[1:]):
+        t = np.array([xb - xa, zb - za])
+        length = float(np.hypot(*t))
+        t /= length
+        up = np.array([-t[1], t[0]])  # the normal into the water
+        n_along = max(1, int(round(length / dp)))
+        s = (np.arange(n_along) + 0.5) * (length / n_along)
+        d = (np.arange(layers) + 0.5) * dp
+        S, Dd = np.meshgrid(s, d, indexing="ij")
+        p = np.array([xa, za]) + S.ravel()[:, None] * t - Dd.ravel()[:, None] * up
+        pos.append(p)
+        ghost.append(2.0 * Dd.ravel()[:, None] * up)
+    p2, g2 = np.concatenate(pos), np.concatenate(ghost)
+    if dim == 2:
+        return p2, g2
+    ys = axes[1]
+    if scene.periodic_axis != 1:
+        ys = ys[(ys >= scene.tank_lo[1]) & (ys <= scene.tank_hi[1])]
+    ny, nb = len(ys), len(p2)
+    p3 = np.zeros((nb * ny, 3))
+    g3 = np.zeros((nb * ny, 3))
+    p3[:, 0] = np.repeat(p2[:, 0], ny)
+    p3[:, 2] = np.repeat(p2[:, 1], ny)
+    p3[:, 1] = np.tile(ys, nb)
+    g3[:, 0] = np.repeat(g2[:, 0], ny)
+    g3[:, 2] = np.repeat(g2[:, 1], ny)
+    return p3, g3
+
+
+def bed_distance(scene, pts: np.ndarray) -> np.ndarray:
+    """Distance [m] from each point to the bed polyline in the (x, z) plane."""
+    poly = bed_polyline(scene)
+    px, pz = pts[:, 0], pts[:, -1]
+    best = np.full(len(pts), np.inf)
+    for (xa, za), (xb, zb) in zip(poly[:-1], poly[1:]):
+        tx, tz = xb - xa, zb - za
+        u = np.clip(((px - xa) * tx + (pz - za) * tz) / (tx * tx + tz * tz), 0.0, 1.0)
+        best = np.minimum(best, np.hypot(px - xa - u * tx, pz - za - u * tz))
+    return best
+
+
+def _water_surface(scene, x: np.ndarray) -> np.ndarray:
+    """The highest initial water level over each x (-inf where there is no water above it)."""
+    surf = np.full(len(x), -np.inf)
+    for blo, bhi in scene.water_blocks:
+        m = (x >= blo[0]) & (x <= bhi[0])
+        surf[m] = np.maximum(surf[m], bhi[-1])
+    for level, x0, x1 in scene.still_water:
+        m = (x >= x0) & (x <= x1)
+        surf[m] = np.maximum(surf[m], level)
+    return surf
 
 
 def ghost_offsets(solid_grid: np.ndarray, dp: float) -> np.ndarray:

@@ -1,0 +1,61 @@
+"""Particle generation: the bed's boundary layers follow its polyline (no lattice staircase)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.spatial import cKDTree
+
+from tsunamicase.caseio import load_case
+from tsunamicase.runner import prepare
+from tsunamicase_sph.generation import BOUNDARY, FLUID, bed_distance, boundary_layers, generate
+
+CASES = Path(__file__).resolve().parents[2] / "cases"
+
+
+def _particles(case, sets):
+    scene, _ = prepare(load_case(CASES / case, sets))
+    h = 1.2 * np.sqrt(scene.dim) * scene.dp
+    layers = boundary_layers(h, scene.dp, None)
+    paddle = scene.wave.spec.x0 if scene.wave is not None else None
+    return scene, layers, generate(scene, h, layers, paddle=paddle, hydrostatic_c0=10.0)
+
+
+@pytest.mark.parametrize("case, sets", [("runup_synolakis_2d.yaml", ["resolution.dp=0.03"]),
+                                        ("linton_wall_2d.yaml", ["resolution.dp=0.1"])])
+def test_bed_layers_follow_the_slope(case, sets):
+    scene, layers, p = _particles(case, sets)
+    dp = scene.dp
+    fluid = p.kind == FLUID
+    bed = (p.kind == BOUNDARY) & (p.pos[:, 0] > scene.tank_lo[0]) & (p.pos[:, 0] < scene.tank_hi[0]) & \
+        (p.pos[:, -1] < scene.bed_z(p.pos[:, 0]))
+    # every bed particle sits (k + 1/2) dp under the bed line, k < layers (a staircase would not)
+    k = bed_distance(scene, p.pos[bed]) / dp - 0.5
+    assert np.allclose(k, np.round(k), atol=0.02)
+    assert k.min() > -0.02 and k.max() < layers - 1 + 0.02
+    # its ghost is its mirror across the line: the ghost lies as far above the bed as the particle under it
+    ghost = p.pos[bed] + p.ghost[bed]
+    assert np.allclose(bed_distance(scene, ghost), bed_distance(scene, p.pos[bed]), atol=1e-9)
+    assert np.all(ghost[:, -1] > scene.bed_z(ghost[:, 0]) - 1e-9)
+    # no two boundary particles closer than dp/2 on the slopes (no duplicates of lattice floor sites)
+    pb = p.pos[p.kind == BOUNDARY]
+    d, _ = cKDTree(pb).query(pb, k=2)
+    assert d[:, 1].min() > 0.5 * dp
+    # the water keeps at least dp/2 from the bed line and a full dp from the boundary particles
+    assert bed_distance(scene, p.pos[fluid]).min() >= 0.5 * dp - 1e-9
+    dfb, _ = cKDTree(pb).query(p.pos[fluid])
+    assert dfb.min() >= dp * (1 - 1e-9)
+
+
+def test_flat_floor_is_the_lattice():
+    # a flat bed profile gives the same floor as no profile at all (the aligned layers coincide with the lattice)
+    sets = ["resolution.dp=0.05"]
+    s0, _, p0 = _particles("hydrostatic_2d.yaml", sets)
+    s1, _, p1 = _particles("hydrostatic_2d.yaml", sets + ["bathymetry={profile: [[0.0, 0.0], [0.8, 0.0]]}"])
+    assert p0.info["n_fluid"] == p1.info["n_fluid"]
+    a = np.unique(np.round(p0.pos / 1e-9).astype(np.int64), axis=0)
+    b = np.unique(np.round(p1.pos / 1e-9).astype(np.int64), axis=0)
+    assert len(a) == len(p0.pos) and len(b) == len(p1.pos)
+    assert np.array_equal(a, b)
