@@ -4,17 +4,22 @@
 # (tests/verification/test_sph_waves.py) runs H/h0 = 0.1 too:
 #   --set wave.solitary_piston.height=0.04 --set time.end=4.6 (a longer wave: its crest passes the
 #   paddle later).
-# Resolution: dp = 0.01 m (h0/dp = 40) is the CI and verification setting. At h0/dp = 20 the crest
-# loses 8 % of its height in the first 2 m and 24 % in 6 m (numerical dissipation; neither the
-# artificial viscosity, the density diffusion nor the boundary model is the cause: each switched off
-# or swapped alone changed it by under 2 points; halving dp removes it, see docs/validation.md).
+# Resolution: dp = 0.02 m (h0/dp = 20) with h = 1.2 sqrt(2) dp is the CI and verification setting.
+# The smoothing length matters more than dp here: with h = 1.0 sqrt(2) dp (about 25 neighbours) the
+# crest loses 8 % of its height in the first 2 m at h0/dp = 20, and a regular wave loses about 13 %
+# per metre at h0/dp = 20 and 40 alike (too few neighbours: spurious vorticity damps the wave, as
+# Colagrossi et al. 2013 found for gravity waves); with coef_h = 1.2 (about 36 neighbours) the
+# H/h0 = 0.3 crest no longer decays (+0.2 / +0.9 / -1.6 % at 1, 2, 3 m) and the regular wave is
+# within 4 % at 1 m and 7 % at 2 m (docs/validation.md). mDBC: with DBC one fluid particle is squeezed under
+# the floor surface at the paddle's foot during the stroke (by 1e-4 m, never past the boundary
+# particles); the ghost-node density holds it above.
 # The tank is 6 m: the wave's leading tail (eta > 1 % H, 2.5 m ahead of the crest at H/h0 = 0.3)
 # reaches the end wall only after the crest has passed the last gauge.
 schema_version: 1
 name: solitary_flat_2d
 description: Solitary wave in constant depth
 dimension: 2
-resolution: {dp: 0.01}
+resolution: {dp: 0.02}
 time: {end: 3.6, output_interval: 0.01}
 fluid: {density: 1000.0, gravity: 9.81}
 domain: {tank: {min: [0.0, 0.0], max: [6.0, 0.8]}}
@@ -28,4 +33,4 @@ requests:
     - {name: G2, x: 2.1}
     - {name: G3, x: 3.1}
 solver:
-  sph: {viscosity: {artificial: 0.01}, density_diffusion: 0.1}
+  sph: {viscosity: {artificial: 0.01}, density_diffusion: 0.1, coef_h: 1.2, boundary: mdbc}

@@ -1,6 +1,7 @@
 """SPH piston waves against theory: a solitary wave (Goring 1978) and regular waves in constant depth.
 
-Solitary wave (cases/solitary_flat_2d.yaml, h0 = 0.4 m, h0/dp = 40): the crest height at three
+Solitary wave (cases/solitary_flat_2d.yaml, h0 = 0.4 m, h0/dp = 20, h = 1.2 sqrt(2) dp, mDBC; the
+case header says why this smoothing length): the crest height at three
 gauges 1, 2 and 3 m from the paddle against the target H, the celerity against sqrt(g (h0 + H)),
 and the time series over the crest against H sech^2(k c (t - t_c)), k = sqrt(3 H / (4 h0^3)).
 Regular waves (the same flume, Biesel piston transfer): the mean zero-up-crossing height after the
@@ -15,6 +16,7 @@ import numpy as np
 import pytest
 
 from tests.sph_runs import run_cached
+from tsunamicase.wave_records import zero_crossing_waves
 from tsunamicase.waves_check import dispersion_k
 
 G = 9.81
@@ -68,8 +70,8 @@ def test_solitary_wave(ratio, tmp_path):
     # the crest passed the last gauge at least 0.2 s before the run ends
     assert float(ds.time[-1] - ds.time[int(np.argmax(ds.elevation.values[:, -1]))]) >= 0.2
     dh, dc, prof = solitary_errors(ds, ratio * H0)
-    # measured (h0/dp = 40): H/h0 = 0.3: heights +3.4/-0.2/-1.9 %, celerity -2.2 %, profile 4.5/7.4/7.1 %
-    #                        H/h0 = 0.1: heights +2.1/+0.7/-2.1 %, celerity -0.4 %, profile 2.4/3.6/6.6 %
+    # measured (h0/dp = 20, coef_h 1.2, mDBC): H/h0 = 0.3: heights +0.2/+0.9/-1.6 %, celerity -1.5 %,
+    #   profile 6.1/5.8/3.8 %; H/h0 = 0.1: heights +4.8/+3.5/+2.8 %, celerity -0.8 %, profile 6.1/5.1/5.9 %
     assert np.all(np.abs(dh) <= 0.05), dh
     assert abs(dc) <= 0.03, dc
     assert np.all(prof <= 0.10), prof
@@ -83,13 +85,6 @@ def test_solitary_wave(ratio, tmp_path):
 REGULAR = dict(height=0.06, period=1.2, ramp=2.0)  # kh = 1.30 at h0 = 0.4 m, H/L = 0.031
 
 
-def zero_upcrossing_heights(t, eta):
-    """Heights of the individual waves between successive zero up-crossings (linear in time)."""
-    s = np.signbit(eta)
-    up = np.nonzero(s[:-1] & ~s[1:])[0]
-    return np.array([eta[a:b + 1].max() - eta[a:b + 1].min() for a, b in zip(up[:-1], up[1:])])
-
-
 def regular_window(x_gauge, x0, x_wall, period, ramp, group_speed):
     """Time window at a gauge with full-height waves: after the ramp's end has arrived (plus one
     period) and before the end wall's reflection, travelling at the group speed, returns."""
@@ -98,13 +93,10 @@ def regular_window(x_gauge, x0, x_wall, period, ramp, group_speed):
     return start, end
 
 
-@pytest.mark.xfail(strict=True, reason="SPH regular waves come out 15-16 % below the Biesel target at 1 m from "
-                   "the paddle, at h0/dp = 20 and 40 alike (the solitary wave from the same paddle is within 3 %): "
-                   "not yet explained, see docs/validation.md")
 def test_regular_wave_height_after_ramp(tmp_path):
     w = REGULAR
     sets = (f"wave={{regular_piston: {{height: {w['height']}, period: {w['period']}, depth: {H0}, x0: 0.1, "
-            f"ramp: {w['ramp']}, stroke_limit: 0.8}}}}", "resolution.dp=0.02", "time.end=9.0")
+            f"ramp: {w['ramp']}, stroke_limit: 0.8}}}}", "time.end=9.0")
     code, ds = run_cached("solitary_flat_2d.yaml", sets, str(tmp_path))
     assert code == 0
     k = dispersion_k(w["period"], H0)
@@ -113,9 +105,8 @@ def test_regular_wave_height_after_ramp(tmp_path):
     x = float(ds.gauge_position.sel(gauge="G1").values[0])
     a, b = regular_window(x, 0.1, 6.0, w["period"], w["ramp"], cg)
     t = ds.time.values
-    sel = (t >= a) & (t <= b)
-    heights = zero_upcrossing_heights(t[sel], ds.elevation.sel(gauge="G1").values[sel])
+    heights = np.array([wave["height"] for wave in zero_crossing_waves(t, ds.elevation.sel(gauge="G1").values, a, b)])
     assert len(heights) >= 3
-    # measured 1 m from the paddle: h0/dp = 20 (this run): 0.051/0.054/0.048 m, mean -15 %;
-    # h0/dp = 40 (4 m tank, ramp 1 T): -16 %
+    # measured 1 m from the paddle (h0/dp = 20, coef_h 1.2, mDBC): 0.0589/0.0591/0.0576 m, mean -2.4 %
+    # (with coef_h 1.0 the same run gave -15 %, and -16 % at h0/dp = 40: too few neighbours damp the wave)
     assert abs(heights.mean() / w["height"] - 1.0) <= 0.10, heights
