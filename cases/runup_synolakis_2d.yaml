@@ -20,8 +20,11 @@
 # Run-up (not an elevation gauge): requests.front {axis: x} reports front_position x_s(t), the
 #   largest x of the fluid particles within 2 dp of the bed, i.e. the shoreline. The maximum run-up
 #   is R = bed_z(max_t x_s) - d = max_t x_s / 19.85 (x_s > 0), measured against the lattice's initial
-#   shoreline: R = (max_t x_s - x_s(0)) / 19.85 removes the staircase offset of the initial particle
-#   lattice (x_s(0) ~ -19.85 dp / 2 on this slope). Compare R/d with Lab_runup.txt.
+#   shoreline: R = (max_t x_s - x_s(0)) / 19.85 removes the offset of the initial particle lattice
+#   (the water keeps dp/2 from the bed line, so its top layer, at d - dp/2, ends where the bed is
+#   at d - dp: x_s(0) ~ -19.85 dp). Compare R/d with Lab_runup.txt. The bed's boundary particles
+#   follow the slope (a lattice staircase of dp steps every 19.85 dp held the swash on its treads
+#   and gave R/d = 0.20 instead of ~0.55 at H/d = 0.3).
 #
 # Settings:
 #   CI (smoke test, tests/regression/test_study_cases.py): --set resolution.dp=0.05 --set time.end=0.1
@@ -54,4 +57,6 @@ requests:
     - {name: G_x0, x: 0.0}
   front: {axis: x}
 solver:
-  sph: {viscosity: {artificial: 0.01}, density_diffusion: 0.1}
+  # coef_h 1.2: with h = 1.0 sqrt(2) dp (25 neighbours) 2-D waves lose ~13 % of their height per metre
+  # whatever dp (cases/solitary_flat_2d.yaml, docs/validation.md)
+  sph: {viscosity: {artificial: 0.01}, density_diffusion: 0.1, coef_h: 1.2}
