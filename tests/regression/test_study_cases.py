@@ -149,7 +149,9 @@ def test_case_runs_at_ci_setting(run_id, tmp_path):
         assert int(ds.n_through_walls.max()) == 0
     m = ds.mass.values
     assert np.allclose(m, m[0], rtol=1e-12)
-    if req.front is not None:  # the shoreline starts at the still-water line, within the lattice staircase
+    if req.front is not None:
+        # the shoreline starts where the bed line lies dp below still water: the top water layer, at
+        # d - dp/2, keeps dp/2 from the bed (within one lattice step along the beach)
         x_s0 = float(ds.front_position.values[0])
-        slope_run = 19.85 * loaded.spec.resolution.dp
-        assert -slope_run <= x_s0 <= 0.0
+        dp = loaded.spec.resolution.dp
+        assert abs(x_s0 + 19.85 * dp) <= dp
