@@ -8,6 +8,13 @@ Open sites inside a water region become fluid particles; solid sites within
 lies on a lattice face therefore sits exactly half-way between the last boundary layer
 and the first fluid layer, as in DualSPHysics' GenCase.
 
+A bathymetry is the exception: on a lattice a slope is a staircase of dp-high steps, and
+a thin swash stops on its treads (run-up on 1:19.85 came out at 0.37 of Synolakis'
+measurement). The bed's boundary particles are therefore laid in ``layers`` rows
+parallel to each segment of the bed line, (k + 1/2) dp under it (:func:`bed_layers`),
+and water sites closer than dp/2 to the line are left empty, as the first water layer
+of a flat floor lies dp/2 above it.
+
 Initial fluid density is hydrostatic (inverse Tait from the depth below the local water
 surface), so the still water starts in equilibrium; boundary particles get the density
 of the water column above their position.
@@ -85,9 +92,8 @@ def generate(scene, h: float, layers: int, paddle: float | None = None, hydrosta
     fixed_solid = outside | below_bed | in_struct
     open_ = ~(fixed_solid | behind_paddle)
     if scene.bed is not None:
-        # the bed's boundary layers follow its polyline (bed_layers), not the lattice: a lattice
-        # slope is a staircase of dp steps that traps a thin swash on every tread; water sites
-        # closer than dp/2 to the bed line are dropped, as a flat floor keeps them
+        # the bed's boundary layers follow its polyline (bed_layers, module doc): no water site
+        # closer than dp/2 to the bed line
         open_ &= bed_distance(scene, pts) >= 0.5 * dp * (1.0 - 1e-9)
 
     # fixed boundary: solid sites within `layers` lattice steps of a site the water could reach
