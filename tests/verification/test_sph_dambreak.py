@@ -76,10 +76,10 @@ def test_hydrostatic_pressure_and_rest(hydrostatic):
     z = ds.probe_position.sel(probe="bottom").values[-1] + ds.attrs["probe_offset_dp"] * ds.attrs["dp"]
     expect = 1000.0 * G * (0.4 - z)  # the probe samples one h above the floor
     p = ds.pressure.sel(probe="bottom").values[late]
-    # measured at H/dp = 20: +2.8 % (the 2 % is not met at this resolution: the SPH column's
-    # pressure gradient is 2.6 % steeper than rho0 g -- lattice quadrature of the gradient 0.8 %, Tait
-    # compressibility ~1 % at the bottom, the rest from the DBC floor; docs/validation.md)
-    assert abs(p.mean() / expect - 1) < 0.03
+    # the 2 %. Measured at H/dp = 20 with the case's coef_sound 20: +1.0 % (the column's pressure
+    # gradient is 1.2 % steeper than rho0 g: lattice quadrature of the gradient ~0.7 % and a
+    # compressibility term ~ g H / c0^2; with coef_sound 10 the reading is +2.7 %, docs/validation.md)
+    assert abs(p.mean() / expect - 1) < 0.02
     assert int(ds.n_outside.max()) == 0
     # at rest: rms particle speed from the kinetic energy, relative to sqrt(g H)
     m = float(ds.mass[0])
