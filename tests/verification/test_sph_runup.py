@@ -41,7 +41,6 @@ def flume(height: float, flat: float, dp: float, end: float, x_end: float) -> tu
 RUNS = {
     0.3: (flume(0.09, 2.0, 0.015, 10.0, 4.0), 0.05),
 }
-NONBREAKING = {0.04: (flume(0.012, 4.0, 0.015, 14.0, 3.0), 0.01)}
 
 
 def lab_runup(data_dir, hd: float, half_width: float) -> float:
