@@ -13,6 +13,16 @@ and the Shepard-normalised value is not dominated by the wall-adjacent layer. Va
 come from fluid particles only, as DualSPHysics' MeasureTool. A probe with no face (an
 interior point) samples where it is. The hydrostatic verification measures the offset's
 effect: the reading equals rho g (H - z_sample) within its tolerance.
+
+When is a point wet: DualSPHysics' rule, a fluid kernel sum S_f >= 0.5, assumes the support
+is open water. A probe near a second solid surface (the bottom row of a face panel, a
+fraction of h above the bed; Kleefsman's P1 at 0.021 m) has part of its support inside
+that solid, so S_f stays under 0.5 in full water and the point would read dry for ever:
+at dp = 0.1 the bottom 0.1 m of the cube's faces, where the pressure is highest, read 0.
+So the limit is taken on the share of the support the fluid can fill: wet when
+S_f >= 0.5 (1 - S_s), S_s the kernel sum of the boundary particles (which fill the solid
+on the same lattice) at the point, and 1 - S_s no less than 0.5. In open water S_s = 0 and
+the rule is DualSPHysics'. Velocity probes follow the same rule.
 """
 
 from __future__ import annotations
@@ -22,6 +32,7 @@ import numpy as np
 from .kernels.interpolate import make_interpolator
 
 KC_LIMIT = 0.5  # DualSPHysics' KClimit: a point with a kernel sum below this is dry (p = 0)
+OPEN_SHARE_MIN = 0.5  # the open share 1 - S_s taken no lower than this (a probe is not inside a wall)
 SURFACE_THRESHOLD = 0.5  # kernel sum defining the free surface along a gauge line
 
 
@@ -39,7 +50,8 @@ class Measurements:
         self.want_force = "load.surface_force" in effects and bool(scene.surfaces)
         self.sample = self.elev = None
         if self.n_probe or self.n_vprobe or self.n_gauge:
-            self.sample, _, self.elev = make_interpolator(scene.dim, kernel_kind, h, grid.periodic_axis, grid.period)
+            self.sample, self.solid_sum, self.elev = make_interpolator(scene.dim, kernel_kind, h, grid.periodic_axis,
+                                                                       grid.period)
         pr = scene.probes
         self.points = (pr.position + probe_offset * scene.dp * pr.normal) if self.n_probe else np.zeros((0, self.dim))
         self.front_sign = 1.0
@@ -55,26 +67,31 @@ class Measurements:
             self.g_pos = np.ascontiguousarray(g.position, float)
         self.surface_names = list(scene.surfaces) if self.want_force else []
 
+    def _sample_wet(self, pts, state, press, cells) -> tuple[np.ndarray, np.ndarray]:
+        """Shepard-normalised pressure (P,) and velocity (P, dim) at pts, 0 where the point is dry."""
+        g = self.grid
+        n = pts.shape[0]
+        p, v, ks, solid = np.zeros(n), np.zeros((n, self.dim)), np.zeros(n), np.zeros(n)
+        self.sample(pts, state.pos, state.vel, state.rho, press, state.mass, state.kind, cells.cell_start,
+                    cells.cell_end, g.lo, g.inv_cell, g.ncell, 0.0, p, v, ks)
+        self.solid_sum(pts, state.pos, state.rho, state.mass, state.kind, cells.cell_start, cells.cell_end, g.lo,
+                       g.inv_cell, g.ncell, True, solid)
+        dry = ks < self.kc_limit * np.maximum(1.0 - solid, OPEN_SHARE_MIN)
+        p[dry] = 0.0
+        v[dry] = 0.0
+        return p, v
+
     def __call__(self, state, press, cells, tank_lo, tank_hi) -> dict[str, np.ndarray]:
         out: dict[str, np.ndarray] = {}
         g = self.grid
         if self.n_probe:
-            p = np.zeros(self.n_probe)
-            v = np.zeros((self.n_probe, self.dim))
-            ks = np.zeros(self.n_probe)
-            self.sample(self.points, state.pos, state.vel, state.rho, press, state.mass, state.kind, cells.cell_start, cells.cell_end,
-                        g.lo, g.inv_cell, g.ncell, self.kc_limit, p, v, ks)
+            p, _ = self._sample_wet(self.points, state, press, cells)
             out["pressure"] = p
             if self.want_force:
                 w = self.scene.probes.weight
                 out["force"] = np.array([np.dot(p[idx], w[idx]) for idx in self.scene.surfaces.values()])
         if self.n_vprobe:
-            pts = np.ascontiguousarray(self.scene.vprobe_position, float)
-            p = np.zeros(self.n_vprobe)
-            v = np.zeros((self.n_vprobe, self.dim))
-            ks = np.zeros(self.n_vprobe)
-            self.sample(pts, state.pos, state.vel, state.rho, press, state.mass, state.kind, cells.cell_start, cells.cell_end,
-                        g.lo, g.inv_cell, g.ncell, self.kc_limit, p, v, ks)
+            _, v = self._sample_wet(np.ascontiguousarray(self.scene.vprobe_position, float), state, press, cells)
             out["velocity"] = v
         if self.n_gauge:
             z = np.zeros(self.n_gauge)

@@ -125,9 +125,10 @@ def test_wall_pressure_against_buchner(wall, data_dir):
     P = wall.pressure.sel(probe="P1").values / (1000 * G * H)
     ta_e, pk_e, imp_e = impact_metrics(ref[:, 0], ref[:, 1])
     ta_s, pk_s, imp_s = impact_metrics(T, P)
-    # measured with mDBC at H/dp = 30 (CI): arrival 2.73 vs 2.49, raw peak 0.91 vs 0.88, impulse over
-    # the first impact (2 time units after arrival) 0.57 vs 1.085 (-47 %); at H/dp = 60: 2.63, 1.09,
-    # 0.65 (-40 %). SPH's run-up layer at P1 is too thin at these resolutions (docs/validation.md).
+    # measured with mDBC at H/dp = 30 (CI): arrival 2.73 vs 2.49, raw peak 0.96 vs 0.88 (0.91 before
+    # the probe's wet limit counted the wall's share of its support, measure.py), impulse over the
+    # first impact (2 time units after arrival) 0.57 vs 1.085 (-47 %); at H/dp = 60: 2.63, 1.09, 0.65
+    # (-40 %). SPH's run-up layer at P1 is too thin at these resolutions (docs/validation.md).
     assert abs(ta_s - ta_e) <= 0.3  # 12 % of the arrival time
     assert 0.5 <= pk_s / pk_e <= 2.0  # raw impact peaks do not converge; only their order is checked
     assert 0.45 <= imp_s / imp_e <= 1.2

@@ -1,6 +1,6 @@
 """SPH interpolation at arbitrary points (probes) and free-surface elevation (gauges).
 
-Both use FLUID particles only, as DualSPHysics' MeasureTool.
+Values use FLUID particles only, as DualSPHysics' MeasureTool.
 
 ``make_interpolator(dim, kernel_kind, h, periodic_axis=None, period=None)`` returns
 ``(sample_points, kernel_sum_points, elevation)``, all jitted and parallel over points:
@@ -11,7 +11,9 @@ Both use FLUID particles only, as DualSPHysics' MeasureTool.
   ``p_out[k] = sum_b P_b W_b (m_b/rho_b) / S`` and ``v_out[k, :]`` likewise (Shepard-normalised),
   or 0 where ``S < kc_limit`` (a dry point: DualSPHysics' KClimit, default 0.5, with its dummy
   value 0). ``p_out`` (P,), ``v_out`` (P, dim) float64.
-* ``kernel_sum_points(points, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, out)``: S only.
+* ``kernel_sum_points(points, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, boundary, out)``:
+  S only; over the BOUNDARY particles instead when ``boundary`` is True (the share of a point's
+  support that solid walls fill: a probe compares its fluid sum with what is left).
 * ``elevation(gauges, z0, z1, dz, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, threshold,
   out)``: gauges (G, dim-1) float64 = the horizontal position (x) or (x, y) of each vertical
   line; z0, z1 (G,) float64 the bottom (bed) and top of the scan; dz the scan step (dp/2).
@@ -60,13 +62,14 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
                                  "grid's reach")
 
     @numba.njit(cache=False)
-    def _gather(x, y, z, pos, vel, rho, press, mass, kind, segs, c, want_values, vacc):
-        """Returns (S, sum P W V); adds sum v W V into vacc when want_values."""
+    def _gather(x, y, z, pos, vel, rho, press, mass, kind, segs, c, want_values, vacc, fluid):
+        """Returns (S, sum P W V) over the fluid (``fluid``) or the boundary particles; adds
+        sum v W V into vacc when want_values."""
         ksum = 0.0
         psum = 0.0
         for s in range(segs.shape[1]):
             for j in range(segs[c, s, 0], segs[c, s, 1]):
-                if kind[j] != 0:
+                if (kind[j] != 0) == fluid:
                     continue
                 dx, dy, dz, r2 = separation(x, y, z, pos, j)
                 if r2 >= SUPP2:
@@ -91,7 +94,7 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
             cell_segments(point_cell(points[k], lo, inv_cell, ncell), cell_start, cell_end,
                           ncell, segs, 0)
             vacc = np.zeros(pos.shape[1])
-            ksum, psum = _gather(x, y, z, pos, vel, rho, press, mass, kind, segs, 0, True, vacc)
+            ksum, psum = _gather(x, y, z, pos, vel, rho, press, mass, kind, segs, 0, True, vacc, True)
             ksum_out[k] = ksum
             if ksum >= kc_limit and ksum > 0.0:
                 p_out[k] = psum / ksum
@@ -103,7 +106,7 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
                     v_out[k, d] = 0.0
 
     @numba.njit(cache=False, parallel=True)
-    def kernel_sum_points(points, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, out):
+    def kernel_sum_points(points, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, boundary, out):
         _check_grid(inv_cell)
         dummy = np.zeros(0)
         for k in prange(points.shape[0]):
@@ -113,7 +116,7 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
             segs = np.empty((1, NSEG, 2), np.int64)
             cell_segments(point_cell(points[k], lo, inv_cell, ncell), cell_start, cell_end,
                           ncell, segs, 0)
-            ksum, _ = _gather(x, y, z, pos, pos, rho, rho, mass, kind, segs, 0, False, dummy)
+            ksum, _ = _gather(x, y, z, pos, pos, rho, rho, mass, kind, segs, 0, False, dummy, not boundary)
             out[k] = ksum
 
     @numba.njit(cache=False, parallel=True)
@@ -145,7 +148,7 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
             segs = np.empty((1, NSEG, 2), np.int64)
             cell_segments(point_cell(p, lo, inv_cell, ncell), cell_start, cell_end, ncell,
                           segs, 0)
-            s, _ = _gather(x, y, z, pos, pos, rho, rho, mass, kind, segs, 0, False, dummy)
+            s, _ = _gather(x, y, z, pos, pos, rho, rho, mass, kind, segs, 0, False, dummy, True)
             ks[g, k] = s
         for g in range(ng):
             top = -1
