@@ -10,7 +10,8 @@
 # (see the caution in ../shared/data/kleefsman_2005_spheric_test2/PROVENANCE.txt): the wetting
 # order says file column H1 is the gauge nearest the reservoir, x = 1.488 m. We name the gauges
 # by the file's columns.
-# Resolution: L/10 (dp = 0.016) is documented in docs/validation.md; CI uses dp = 0.04.
+# Resolution: L/10 (dp = 0.016) is the study's (about 3 h here, not run); docs/validation.md documents
+# dp = 0.025 to 1.2 s. CI (tests/verification/test_sph_kleefsman.py): dp = 0.05, time.end = 0.6.
 schema_version: 1
 name: kleefsman_3d
 description: SPHERIC Test 2, dam break with a box
