@@ -7,7 +7,8 @@ Prints, per run, a markdown table: for the box-front probes P1-P4 the first-impa
 its time, the arrival time (first sample above 1 kPa), the mean pressure over the quasi-steady
 stage 0.6-2.0 s and the RMS difference from the measurement over 0.35-2.0 s; for the gauges
 H1-H4 the arrival (first sample above 0.02 m; H4 stands in the reservoir and has none), the
-mean depth over 0-2 s and the RMS difference. The measurement is the official 1 kHz series; the
+mean depth over 0-2 s and the RMS difference. A shorter run ends every window at its end time,
+for both series. The measurement is the official 1 kHz series; the
 SPH series is sampled at the case's output interval (5 ms), so its raw peak can miss a spike
 shorter than that, and the measured peak is also given as a 5 ms mean.
 """
@@ -60,6 +61,8 @@ def moving_mean(y: np.ndarray, n: int) -> np.ndarray:
 def compare(ds, exp) -> list[tuple]:
     """Rows (name, quantity values for SPH and measurement) for P1-P4 and H1-H4."""
     t, te = ds.time.values, exp["time"]
+    end = float(t[-1])  # every window ends with the run, for both series
+    steady, cmp_p, cmp_h = ((lo, min(hi, end)) for lo, hi in (STEADY, COMPARE_P, COMPARE_H))
     n5 = max(1, int(round(0.005 / float(np.median(np.diff(te))))))
     rows = []
     for p in PROBES:
@@ -71,16 +74,16 @@ def compare(ds, exp) -> list[tuple]:
             "peak_kPa": (ys[i] / 1e3, ye[j] / 1e3, float(np.max(moving_mean(ye, n5)[first[1]])) / 1e3),
             "t_peak_s": (float(t[i]), float(te[j])),
             "arrival_s": (first_above(t, ys, 1e3), first_above(te, ye, 1e3)),
-            "steady_kPa": (window_mean(t, ys, *STEADY) / 1e3, window_mean(te, ye, *STEADY) / 1e3),
-            "rms_kPa": rms_difference(t, ys, te, ye, *COMPARE_P) / 1e3,
+            "steady_kPa": (window_mean(t, ys, *steady) / 1e3, window_mean(te, ye, *steady) / 1e3),
+            "rms_kPa": rms_difference(t, ys, te, ye, *cmp_p) / 1e3,
         }))
     for g in GAUGES:
         ys = ds.elevation.sel(gauge=g).values
         ye = exp[g]
         rows.append((g, {
             "arrival_s": (first_above(t, ys, 0.02), first_above(te, ye, 0.02)) if g != "H4" else None,
-            "mean_m": (window_mean(t, ys, *COMPARE_H), window_mean(te, ye, *COMPARE_H)),
-            "rms_m": rms_difference(t, ys, te, ye, *COMPARE_H),
+            "mean_m": (window_mean(t, ys, *cmp_h), window_mean(te, ye, *cmp_h)),
+            "rms_m": rms_difference(t, ys, te, ye, *cmp_h),
         }))
     return rows
 
@@ -90,13 +93,13 @@ def table(name: str, ds, rows) -> str:
     out = [f"### {name}: dp = {a['dp']} m, {a['n_fluid']} fluid + {a['n_boundary']} boundary particles, "
            f"{a['n_steps']} steps, {float(a['wall_time_s']):.0f} s wall", "",
            "| probe | peak SPH / exp (5 ms mean) [kPa] | t_peak SPH / exp [s] | arrival SPH / exp [s] "
-           "| mean 0.6-2 s SPH / exp [kPa] | RMS diff 0.35-2 s [kPa] |", "|---|---|---|---|---|---|"]
+           "| mean 0.6 s-end SPH / exp [kPa] | RMS diff 0.35 s-end [kPa] |", "|---|---|---|---|---|---|"]
     for n, r in rows:
         if n.startswith("P"):
             pk, tp, ar, st = r["peak_kPa"], r["t_peak_s"], r["arrival_s"], r["steady_kPa"]
             out.append(f"| {n} | {pk[0]:.2f} / {pk[1]:.2f} ({pk[2]:.2f}) | {tp[0]:.3f} / {tp[1]:.3f} "
                        f"| {ar[0]:.3f} / {ar[1]:.3f} | {st[0]:.2f} / {st[1]:.2f} | {r['rms_kPa']:.2f} |")
-    out += ["", "| gauge | arrival SPH / exp [s] | mean depth 0-2 s SPH / exp [m] | RMS diff 0-2 s [m] |",
+    out += ["", "| gauge | arrival SPH / exp [s] | mean depth 0-end SPH / exp [m] | RMS diff 0-end [m] |",
             "|---|---|---|---|"]
     for n, r in rows:
         if n.startswith("H"):
