@@ -18,9 +18,10 @@ When is a point wet: DualSPHysics' rule, a fluid kernel sum S_f >= 0.5, assumes 
 is open water. A probe near a second solid surface (the bottom row of a face panel, a
 fraction of h above the bed; Kleefsman's P1 at 0.021 m) has part of its support inside
 that solid, so S_f stays under 0.5 in full water and the point would read dry for ever
-(Linton's lowest wall probe at dp = 0.1). So the limit is taken on the share of the support the fluid can fill: wet when
-S_f >= 0.5 (1 - S_s), S_s the kernel sum of the boundary particles (which fill the solid
-on the same lattice) at the point, and 1 - S_s no less than 0.5. In open water S_s = 0 and
+(Linton's lowest wall probe at dp = 0.1). So the limit is taken on the share of the support
+the fluid can fill: wet when S_f >= 0.5 (1 - S_s), S_s the kernel sum of the boundary
+particles (which fill the solid on the same lattice) at the point, and 1 - S_s no less
+than 0.5. In open water S_s = 0 and
 the rule is DualSPHysics'. Velocity probes follow the same rule. Water thinner than the
 kernel's radius 2h stays unresolved: its support is cut by the bed and the free surface
 (the cube's bore at dp = 0.1 is 2.8 dp deep; its faces' bottom 0.1 m still read dry).
