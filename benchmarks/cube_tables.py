@@ -27,6 +27,7 @@ THESIS_53 = {  # H/h0 -> offshore max elevation, offshore max velocity, bore max
     0.5: (0.70, 3.94, 0.32, 5.65), 0.3: (0.40, 2.13, 0.20, 4.05), 0.1: (0.15, 0.68, 0.11, 1.19)}
 SMOOTH_S = 0.05  # moving-mean window of the "smoothed" peak [s, model scale]
 EXPOSED_DEG = 89.0  # a face whose normal is within this angle of the incoming flow faces it
+MARK = {0.5: ("o", "--"), 0.3: ("^", ":"), 0.1: ("v", "-.")}  # H/h0 -> SPH marker, thesis line style
 
 
 def case_parameters(ds) -> dict:
@@ -110,14 +111,15 @@ def figure(runs: list, path: Path) -> None:
         line, = ax_f.plot(t, f / 1e3, lw=0.5, alpha=0.4)
         ax_f.plot(t, moving_mean(f, t) / 1e3, color=line.get_color(), lw=1.5, label=label)
         angles = face_angles(ds)
+        key = (round(par["aisle_D"]), round(par["ratio"], 1))
+        marker, style = MARK.get(key[1], ("o", "--"))
         for face, (_, filt, _) in face_peaks(ds, par).items():
             if angles[face] < EXPOSED_DEG:
-                ax_p.plot(angles[face], filt, "o", color=line.get_color())
-        key = (round(par["aisle_D"]), round(par["ratio"], 1))
+                ax_p.plot(angles[face], filt, marker, color=line.get_color())
         if key in THESIS_52 and key not in thesis_done:
             thesis_done.add(key)
             yaws = sorted(THESIS_52[key])
-            ax_p.plot(yaws, [THESIS_52[key][y] for y in yaws], "k--", marker="s", mfc="none",
+            ax_p.plot(yaws, [THESIS_52[key][y] for y in yaws], "k" + style, marker="s", mfc="none",
                       label=f"thesis Table 5.2 (aisle {key[0]} D, H/h0 {key[1]:g})")
     ax_f.set(xlabel="t [s]", ylabel="front-face force [kN] (thin: raw, thick: 0.05 s mean)",
              xlim=(4.0, float(t[-1])))
