@@ -3,7 +3,9 @@
     python benchmarks/cube_tables.py runs/cube_bore_3d [more run dirs ...] [--figure PNG]
 
 For each run: yaw, H/h0 and aisle width read from the run's own case; the peak pressure on each
-cube face normalised by rho g h0 (raw, and of its 0.05 s moving mean, model scale),
+cube face normalised by rho g h0 (raw, and of its 0.05 s moving mean, model scale; the latter also
+over the probes more than h from the face's vertical edges, whose kernel support reaches round the
+edge into the flow along the next face),
 the face forces, and the wave/bore quantities of Table 5.3 (offshore maximum elevation over the
 gauges H1-H7, offshore maximum speed at U_off, onshore bore maximum depth at B1 and speed at U1).
 """
@@ -53,7 +55,23 @@ def front_force(ds) -> np.ndarray:
     return ds.force.sel(surface=[s for s in ds.surface.values if str(s).endswith("front")][0]).values
 
 
+def off_edge(ds, sel) -> np.ndarray:
+    """Of a vertical face's probes (mask ``sel``), those more than the run's h from its vertical edges:
+    there the sample's kernel support reaches round the edge (all of a horizontal face's probes)."""
+    n = ds.probe_normal.values[sel].mean(axis=0)
+    pos = ds.probe_position.values[sel]
+    if abs(n[-1]) > 0.5:
+        return np.ones(len(pos), bool)
+    s = pos[:, 0] * -n[1] + pos[:, 1] * n[0]  # along the face, horizontally
+    cells = np.diff(np.unique(np.round(s, 9)))
+    half_cell = 0.5 * float(cells.min()) if cells.size else 0.0
+    edge_dist = np.minimum(s - s.min(), s.max() - s) + half_cell
+    return edge_dist > float(ds.attrs["h"])
+
+
 def face_peaks(ds, par) -> dict:
+    """Per face: raw peak and 0.05 s-mean peak P/(rho g h0), the 0.05 s-mean peak more than h from
+    the vertical edges, and the peak force."""
     t = ds.time.values
     out = {}
     norm = par["rho"] * par["g"] * par["h0"]
@@ -61,7 +79,9 @@ def face_peaks(ds, par) -> dict:
         sel = ds.probe_surface.values == surf
         p = ds.pressure.values[:, sel]
         filt = np.array([moving_mean(p[:, j], t).max() for j in range(p.shape[1])])
+        inner = off_edge(ds, sel)
         out[str(surf).split(".")[-1]] = (float(p.max()) / norm, float(filt.max()) / norm,
+                                         float(filt[inner].max()) / norm if inner.any() else float("nan"),
                                          float(ds.force.sel(surface=surf).values.max()))
     return out
 
@@ -113,7 +133,7 @@ def figure(runs: list, path: Path) -> None:
         angles = face_angles(ds)
         key = (round(par["aisle_D"]), round(par["ratio"], 1))
         marker, style = MARK.get(key[1], ("o", "--"))
-        for face, (_, filt, _) in face_peaks(ds, par).items():
+        for face, (_, filt, _, _) in face_peaks(ds, par).items():
             if angles[face] < EXPOSED_DEG:
                 ax_p.plot(angles[face], filt, marker, color=line.get_color())
         if key in THESIS_52 and key not in thesis_done:
@@ -138,19 +158,20 @@ def main() -> None:
     runs = [(d, read_dataset(d / "sph.nc")) for d in args.runs]
     if args.figure is not None:
         figure(runs, args.figure)
-    print("| run | dp | yaw | H/h0 | aisle | face | P/(rho g h0) raw | 0.05 s mean | thesis | peak force [N] |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("| run | dp | yaw | H/h0 | aisle | face | P/(rho g h0) raw | 0.05 s mean | 0.05 s mean, > h from the edges "
+          "| thesis | peak force [N] |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     rows53 = []
     for d, ds in runs:
         par = case_parameters(ds)
         ref = THESIS_52.get((round(par["aisle_D"]), round(par["ratio"], 1)), {})
         angles = face_angles(ds)
-        for face, (raw, filt, force) in face_peaks(ds, par).items():
+        for face, (raw, filt, inner, force) in face_peaks(ds, par).items():
             # Table 5.2 is keyed by the angle between the face's normal and the flow (+x): the yawed
             # cube's front face and, at 30-60 deg, the side face turned towards the flow
             thesis = ref.get(int(round(angles[face])), None) if angles[face] < EXPOSED_DEG else None
             print(f"| {d.name} | {ds.attrs['dp']} | {par['yaw']:g} | {par['ratio']:g} | {par['aisle_D']:g} D | {face} "
-                  f"| {raw:.3f} | {filt:.3f} | {'' if thesis is None else thesis} | {force:.4g} |")
+                  f"| {raw:.3f} | {filt:.3f} | {inner:.3f} | {'' if thesis is None else thesis} | {force:.4g} |")
         rows53.append((d.name, par["ratio"], bore_quantities(ds)))
     print()
     print("| run | H/h0 | offshore max elevation [m] | offshore max speed [m/s] | onshore bore max depth [m] "
