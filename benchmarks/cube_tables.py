@@ -142,7 +142,7 @@ def figure(runs: list, path: Path) -> None:
             ax_p.plot(yaws, [THESIS_52[key][y] for y in yaws], "k" + style, marker="s", mfc="none",
                       label=f"thesis Table 5.2 (aisle {key[0]} D, H/h0 {key[1]:g})")
     ax_f.set(xlabel="t [s]", ylabel="front-face force [kN] (thin: raw, thick: 0.05 s mean)",
-             xlim=(4.0, float(t[-1])))
+             xlim=(4.0, max(float(ds.time[-1]) for _, ds in runs)))
     ax_f.legend(fontsize=8)
     ax_p.set(xlabel="angle of the face normal to the flow [deg]", ylabel="peak P/(rho g h0), 0.05 s mean")
     ax_p.legend(fontsize=8)
