@@ -108,7 +108,8 @@ class Measurements:
             xs = pos[near_bed, ax] * self.front_sign
             out["front_position"] = np.array(self.front_sign * xs.max() if xs.size else np.nan)
         # outside: beyond the tank's geometric surfaces (roof included); through a wall: past the centres
-        # of the first boundary layer (half a dp behind the surface), where a DBC wall's position ends
+        # of the first boundary layer (half a dp behind the surface), where a DBC wall's position ends,
+        # and below the walls' top (the roof is open: a splash that flies over a wall is outside only)
         half = 0.5 * self.scene.dp
         outside = (pos[:, -1] < tank_lo[-1]) | (pos[:, -1] > tank_hi[-1])
         through = pos[:, -1] < tank_lo[-1] - half
@@ -116,7 +117,7 @@ class Measurements:
             if d == g.periodic_axis:
                 continue
             outside |= (pos[:, d] < tank_lo[d]) | (pos[:, d] > tank_hi[d])
-            through |= (pos[:, d] < tank_lo[d] - half) | (pos[:, d] > tank_hi[d] + half)
+            through |= ((pos[:, d] < tank_lo[d] - half) | (pos[:, d] > tank_hi[d] + half)) & (pos[:, -1] <= tank_hi[-1])
         out["mass"] = np.array(m[~outside].sum())
         out["kinetic_energy"] = np.array(0.5 * (m * (vel ** 2).sum(1)).sum())
         out["potential_energy"] = np.array((m * self.scene.g * pos[:, -1]).sum())
