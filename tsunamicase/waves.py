@@ -44,9 +44,15 @@ class PaddleMotion:
 
 
 def piston_transfer(kh: np.ndarray | float) -> np.ndarray:
-    """H/S of a piston wave maker (Biesel): 2 (cosh 2kh - 1) / (sinh 2kh + 2kh)."""
-    kh = np.minimum(np.asarray(kh, float), 20.0)  # beyond kh = 20 the ratio equals 2 to 1e-17
-    return 2.0 * (np.cosh(2 * kh) - 1.0) / (np.sinh(2 * kh) + 2 * kh)
+    """H/S of a piston wave maker (Biesel): 2 (cosh 2kh - 1) / (sinh 2kh + 2kh).
+
+    Written with x = 2kh as 2 (1 - e^-x)^2 / (1 - e^-2x + 2x e^-x) (both sides over e^x / 2),
+    which neither overflows in deep water (-> 2) nor divides 0 by 0 at kh = 0 (its limit, 0).
+    """
+    x = 2.0 * np.asarray(kh, float)
+    num = 2.0 * np.expm1(-x) ** 2
+    den = -np.expm1(-2.0 * x) + 2.0 * x * np.exp(-x)
+    return np.divide(num, den, out=np.zeros_like(x), where=den > 0)
 
 
 def solitary(height: float, depth: float, g: float = 9.81, start: float = 0.0, n: int = 4000) -> PaddleMotion:
