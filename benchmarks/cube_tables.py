@@ -115,7 +115,7 @@ def bore_quantities(ds) -> tuple[float, float, float, float]:
 def figure(runs: list, path: Path) -> None:
     """Front-face force (raw and 0.05 s mean) over time per run, and the exposed faces' 0.05 s-mean
     peak P/(rho g h0) against the angle of their normal to the flow, beside Table 5.2.
-    ``runs``: (directory, sph dataset) pairs."""
+    ``runs``: (directory, sph dataset, case parameters, face angles, face peaks) per run."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
@@ -123,17 +123,15 @@ def figure(runs: list, path: Path) -> None:
     FigureCanvasAgg(fig)
     ax_f, ax_p = fig.add_subplot(1, 2, 1), fig.add_subplot(1, 2, 2)
     thesis_done = set()
-    for _, ds in runs:
-        par = case_parameters(ds)
+    for _, ds, par, angles, peaks in runs:
         t = ds.time.values
         f = front_force(ds)
         label = f"yaw {par['yaw']:g}, H/h0 {par['ratio']:g}"
         line, = ax_f.plot(t, f / 1e3, lw=0.5, alpha=0.4)
         ax_f.plot(t, moving_mean(f, t) / 1e3, color=line.get_color(), lw=1.5, label=label)
-        angles = face_angles(ds)
         key = (round(par["aisle_D"]), round(par["ratio"], 1))
         marker, style = MARK.get(key[1], ("o", "--"))
-        for face, (_, filt, _, _) in face_peaks(ds, par).items():
+        for face, (_, filt, _, _) in peaks.items():
             if angles[face] < EXPOSED_DEG:
                 ax_p.plot(angles[face], filt, marker, color=line.get_color())
         if key in THESIS_52 and key not in thesis_done:
@@ -142,7 +140,7 @@ def figure(runs: list, path: Path) -> None:
             ax_p.plot(yaws, [THESIS_52[key][y] for y in yaws], "k" + style, marker="s", mfc="none",
                       label=f"thesis Table 5.2 (aisle {key[0]} D, H/h0 {key[1]:g})")
     ax_f.set(xlabel="t [s]", ylabel="front-face force [kN] (thin: raw, thick: 0.05 s mean)",
-             xlim=(4.0, max(float(ds.time[-1]) for _, ds in runs)))
+             xlim=(4.0, max(float(r[1].time[-1]) for r in runs)))
     ax_f.legend(fontsize=8)
     ax_p.set(xlabel="angle of the face normal to the flow [deg]", ylabel="peak P/(rho g h0), 0.05 s mean")
     ax_p.legend(fontsize=8)
@@ -155,18 +153,20 @@ def main() -> None:
     ap.add_argument("runs", nargs="+", type=Path)
     ap.add_argument("--figure", type=Path, default=None, help="also write the comparison figure (PNG) here")
     args = ap.parse_args()
-    runs = [(d, read_dataset(d / "sph.nc")) for d in args.runs]
+    runs = []
+    for d in args.runs:  # each run read and reduced once, for the tables and the figure
+        ds = read_dataset(d / "sph.nc")
+        par = case_parameters(ds)
+        runs.append((d, ds, par, face_angles(ds), face_peaks(ds, par)))
     if args.figure is not None:
         figure(runs, args.figure)
     print("| run | dp | yaw | H/h0 | aisle | face | P/(rho g h0) raw | 0.05 s mean | 0.05 s mean, > h from the edges "
           "| thesis | peak force [N] |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     rows53 = []
-    for d, ds in runs:
-        par = case_parameters(ds)
+    for d, ds, par, angles, peaks in runs:
         ref = THESIS_52.get((round(par["aisle_D"]), round(par["ratio"], 1)), {})
-        angles = face_angles(ds)
-        for face, (raw, filt, inner, force) in face_peaks(ds, par).items():
+        for face, (raw, filt, inner, force) in peaks.items():
             # Table 5.2 is keyed by the angle between the face's normal and the flow (+x): the yawed
             # cube's front face and, at 30-60 deg, the side face turned towards the flow
             thesis = ref.get(int(round(angles[face])), None) if angles[face] < EXPOSED_DEG else None
