@@ -78,9 +78,11 @@ class GhostDensityEvaluator(ForceEvaluator):
         p = np.zeros(nb)
         v = np.zeros((nb, state.dim))
         ks = np.zeros(nb)
+        solid = np.zeros(nb)
         g = self.grid
+        # kc_limit 0: every ghost node is "wet" here, _set_boundary_density applies GHOST_WET itself
         self.sample(pts, state.pos, state.vel, state.rho, press, state.mass, state.kind, cl.cell_start,
-                    cl.cell_end, g.lo, g.inv_cell, g.ncell, 0.0, p, v, ks)
+                    cl.cell_end, g.lo, g.inv_cell, g.ncell, 0.0, 1.0, p, v, ks, solid)
         _set_boundary_density(state.rho, state.kind, state.pos, ghost, p, ks, self.rho0, self.g, self.B,
                               self.inv_gamma, GHOST_WET)
         return cl

@@ -21,8 +21,8 @@ that solid, so S_f stays under 0.5 in full water and the point would read dry fo
 (Linton's lowest wall probe at dp = 0.1). So the limit is taken on the share of the support
 the fluid can fill: wet when S_f >= 0.5 (1 - S_s), S_s the kernel sum of the boundary
 particles (which fill the solid on the same lattice) at the point, and 1 - S_s no less
-than 0.5. In open water S_s = 0 and
-the rule is DualSPHysics'. Velocity probes follow the same rule. Water thinner than the
+than 0.5 (both sums in one neighbour pass: ``sample_points`` in kernels/interpolate.py). In
+open water S_s = 0 and the rule is DualSPHysics'. Velocity probes follow the same rule. Water thinner than the
 kernel's radius 2h stays unresolved: its support is cut by the bed and the free surface
 (the cube's bore at dp = 0.1 is 2.8 dp deep; its faces' bottom 0.1 m still read dry).
 """
@@ -52,8 +52,7 @@ class Measurements:
         self.want_force = "load.surface_force" in effects and bool(scene.surfaces)
         self.sample = self.elev = None
         if self.n_probe or self.n_vprobe or self.n_gauge:
-            self.sample, self.solid_sum, self.elev = make_interpolator(scene.dim, kernel_kind, h, grid.periodic_axis,
-                                                                       grid.period)
+            self.sample, _, self.elev = make_interpolator(scene.dim, kernel_kind, h, grid.periodic_axis, grid.period)
         pr = scene.probes
         self.points = (pr.position + probe_offset * scene.dp * pr.normal) if self.n_probe else np.zeros((0, self.dim))
         self.front_sign = 1.0
@@ -75,12 +74,7 @@ class Measurements:
         n = pts.shape[0]
         p, v, ks, solid = np.zeros(n), np.zeros((n, self.dim)), np.zeros(n), np.zeros(n)
         self.sample(pts, state.pos, state.vel, state.rho, press, state.mass, state.kind, cells.cell_start,
-                    cells.cell_end, g.lo, g.inv_cell, g.ncell, 0.0, p, v, ks)
-        self.solid_sum(pts, state.pos, state.rho, state.mass, state.kind, cells.cell_start, cells.cell_end, g.lo,
-                       g.inv_cell, g.ncell, True, solid)
-        dry = ks < self.kc_limit * np.maximum(1.0 - solid, OPEN_SHARE_MIN)
-        p[dry] = 0.0
-        v[dry] = 0.0
+                    cells.cell_end, g.lo, g.inv_cell, g.ncell, self.kc_limit, OPEN_SHARE_MIN, p, v, ks, solid)
         return p, v
 
     def __call__(self, state, press, cells, tank_lo, tank_hi) -> dict[str, np.ndarray]:

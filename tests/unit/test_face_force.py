@@ -65,16 +65,14 @@ def _scene(text, sets=()):
 
 
 def _hydrostatic(h):
-    def sample(points, pos, vel, rho, press, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, kc, p, v, ks):
+    def sample(points, pos, vel, rho, press, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, kc, open_min, p, v,
+               ks, solid):
         p[:] = RHO * G * np.clip(h - points[:, -1], 0.0, None)
         v[:] = 0.0
         ks[:] = 1.0
+        solid[:] = 0.0
 
     return sample
-
-
-def _no_solid(points, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, boundary, out):
-    out[:] = 0.0
 
 
 def _measured_force(scene, h):
@@ -84,7 +82,6 @@ def _measured_force(scene, h):
     m = Measurements(scene, frozenset({"probe.pressure", "load.surface_pressure", "load.surface_force"}), grid,
                      1.5 * dp, "wendland", probe_offset=0.0)
     m.sample = _hydrostatic(h)  # instead of the SPH interpolation: the pressure field is given
-    m.solid_sum = _no_solid
     c = 0.5 * (scene.tank_lo + scene.tank_hi)
     state = SimpleNamespace(pos=c[None].copy(), vel=np.zeros((1, scene.dim)), rho=np.full(1, RHO),
                             mass=np.ones(1), kind=np.zeros(1, np.int8))

@@ -98,7 +98,7 @@ def test_hydrostatic_column_stays_at_rest(scheme, t_end, kw):
     pts = np.c_[np.full(3, W / 2), zp]
     p, v, ks = np.empty(3), np.empty((3, 2)), np.empty(3)
     sample(pts, st.pos, st.vel, st.rho, press, st.mass, st.kind, cl.cell_start, cl.cell_end,
-           grid.lo, grid.inv_cell, grid.ncell, 0.5, p, v, ks)
+           grid.lo, grid.inv_cell, grid.ncell, 0.5, 1.0, p, v, ks, np.empty(3))
     ref = RHO0 * G * (H - zp)
     np.testing.assert_allclose(p, ref, rtol=0.06)
     bottom = press[fl & (st.pos[:, 1] < dp)].mean()

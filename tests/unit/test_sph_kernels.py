@@ -426,9 +426,11 @@ def test_point_interpolation_matches_numpy(dim):
     pts[0] = np.full(dim, 10.0)            # far outside: dry
     sample, ksum_fn, _ = make_interpolator(dim, "wendland", h)
     P = len(pts)
-    p_out, v_out, ks = np.empty(P), np.empty((P, dim)), np.empty(P)
+    p_out, v_out, ks, solid = np.empty(P), np.empty((P, dim)), np.empty(P), np.empty(P)
+    # open_min 1: DualSPHysics' plain rule (dry where S < 0.5), the boundary sum not computed
     sample(pts, sp, sv, sr, press, sm, sk, cl.cell_start, cl.cell_end, grid.lo, grid.inv_cell, grid.ncell, 0.5,
-           p_out, v_out, ks)
+           1.0, p_out, v_out, ks, solid)
+    assert np.all(solid == 0.0)
     d = pts[:, None, :] - sp[None, :, :]
     w, _ = ref_kernel("wendland", dim, h, np.sqrt((d**2).sum(-1)))
     wv = w * ((sk == 0) * sm / sr)[None, :]
@@ -449,6 +451,15 @@ def test_point_interpolation_matches_numpy(dim):
     Sb = (w * ((sk != 0) * sm / sr)[None, :]).sum(1)
     assert (Sb > 0).sum() > 5
     np.testing.assert_allclose(ks2, Sb, rtol=1e-12, atol=1e-15)
+    # open_min 0.5: the same pass sums the boundary particles and the limit is 0.5 max(1 - Sb, 0.5)
+    sample(pts, sp, sv, sr, press, sm, sk, cl.cell_start, cl.cell_end, grid.lo, grid.inv_cell, grid.ncell, 0.5,
+           0.5, p_out, v_out, ks, solid)
+    np.testing.assert_allclose(solid, Sb, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(ks, S, rtol=1e-12, atol=1e-15)
+    wet2 = S >= 0.5 * np.maximum(1.0 - Sb, 0.5)
+    assert (wet2 & ~wet).sum() > 0                     # points the plain rule reads dry turn wet
+    np.testing.assert_allclose(p_out[wet2], (wv @ press)[wet2] / S[wet2], rtol=1e-11)
+    assert np.all(p_out[~wet2] == 0) and np.all(v_out[~wet2] == 0)
 
 
 @pytest.mark.parametrize("dim", [2, 3])

@@ -6,14 +6,17 @@ Values use FLUID particles only, as DualSPHysics' MeasureTool.
 ``(sample_points, kernel_sum_points, elevation)``, all jitted and parallel over points:
 
 * ``sample_points(points, pos, vel, rho, press, mass, kind, cell_start, cell_end, lo, inv_cell, ncell,
-  kc_limit, p_out, v_out, ksum_out)``: points (P, dim) float64. With
-  ``S = sum_b (m_b/rho_b) W(|x - r_b|)`` (the kernel sum, written to ksum_out (P,)),
+  kc_limit, open_min, p_out, v_out, ksum_out, solid_out)``: points (P, dim) float64. With
+  ``S = sum_b (m_b/rho_b) W(|x - r_b|)`` over the fluid (the kernel sum, written to ksum_out (P,)),
   ``p_out[k] = sum_b P_b W_b (m_b/rho_b) / S`` and ``v_out[k, :]`` likewise (Shepard-normalised),
-  or 0 where ``S < kc_limit`` (a dry point: DualSPHysics' KClimit, default 0.5, with its dummy
-  value 0). ``p_out`` (P,), ``v_out`` (P, dim) float64.
+  or 0 where the point is dry (DualSPHysics' dummy value). One pass over the neighbours also sums
+  the BOUNDARY particles, ``S_s`` (written to solid_out (P,)), when ``open_min < 1``: the share of
+  the support that solid walls fill. The point is dry where ``S < kc_limit * max(1 - S_s,
+  open_min)``: the fluid must fill ``kc_limit`` of what the walls leave open. ``open_min >= 1``
+  is DualSPHysics' plain KClimit rule ``S < kc_limit`` (S_s is then not computed, solid_out 0).
+  ``p_out`` (P,), ``v_out`` (P, dim) float64.
 * ``kernel_sum_points(points, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, boundary, out)``:
-  S only; over the BOUNDARY particles instead when ``boundary`` is True (the share of a point's
-  support that solid walls fill: a probe compares its fluid sum with what is left).
+  S only; over the BOUNDARY particles instead when ``boundary`` is True.
 * ``elevation(gauges, z0, z1, dz, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, threshold,
   out)``: gauges (G, dim-1) float64 = the horizontal position (x) or (x, y) of each vertical
   line; z0, z1 (G,) float64 the bottom (bed) and top of the scan; dz the scan step (dp/2).
@@ -62,30 +65,37 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
                                  "grid's reach")
 
     @numba.njit(cache=False)
-    def _gather(x, y, z, pos, vel, rho, press, mass, kind, segs, c, want_values, vacc, fluid):
-        """Returns (S, sum P W V) over the fluid (``fluid``) or the boundary particles; adds
-        sum v W V into vacc when want_values."""
+    def _gather(x, y, z, pos, vel, rho, press, mass, kind, segs, c, want_values, vacc, want_fluid, want_solid):
+        """Returns (S over the fluid, sum P W V over the fluid, S over the boundary particles); the
+        fluid sums only when ``want_fluid``, the boundary sum only when ``want_solid``; adds
+        sum v W V over the fluid into vacc when want_values."""
         ksum = 0.0
         psum = 0.0
+        ssum = 0.0
         for s in range(segs.shape[1]):
             for j in range(segs[c, s, 0], segs[c, s, 1]):
-                if (kind[j] != 0) == fluid:
+                fluid_j = kind[j] == 0
+                if not (want_fluid if fluid_j else want_solid):
                     continue
                 dx, dy, dz, r2 = separation(x, y, z, pos, j)
                 if r2 >= SUPP2:
                     continue
                 wv = w_ker(math.sqrt(r2)) * mass[j] / rho[j]
+                if not fluid_j:
+                    ssum += wv
+                    continue
                 ksum += wv
                 if want_values:
                     psum += press[j] * wv
                     for d in range(vacc.shape[0]):
                         vacc[d] += vel[j, d] * wv
-        return ksum, psum
+        return ksum, psum, ssum
 
     @numba.njit(cache=False, parallel=True)
     def sample_points(points, pos, vel, rho, press, mass, kind, cell_start, cell_end, lo, inv_cell, ncell,
-                      kc_limit, p_out, v_out, ksum_out):
+                      kc_limit, open_min, p_out, v_out, ksum_out, solid_out):
         _check_grid(inv_cell)
+        want_solid = open_min < 1.0
         for k in prange(points.shape[0]):
             x = points[k, 0]
             z = points[k, ZA]
@@ -94,9 +104,12 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
             cell_segments(point_cell(points[k], lo, inv_cell, ncell), cell_start, cell_end,
                           ncell, segs, 0)
             vacc = np.zeros(pos.shape[1])
-            ksum, psum = _gather(x, y, z, pos, vel, rho, press, mass, kind, segs, 0, True, vacc, True)
+            ksum, psum, ssum = _gather(x, y, z, pos, vel, rho, press, mass, kind, segs, 0, True, vacc, True,
+                                       want_solid)
             ksum_out[k] = ksum
-            if ksum >= kc_limit and ksum > 0.0:
+            solid_out[k] = ssum
+            limit = kc_limit * max(1.0 - ssum, open_min) if want_solid else kc_limit
+            if ksum >= limit and ksum > 0.0:
                 p_out[k] = psum / ksum
                 for d in range(pos.shape[1]):
                     v_out[k, d] = vacc[d] / ksum
@@ -116,8 +129,9 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
             segs = np.empty((1, NSEG, 2), np.int64)
             cell_segments(point_cell(points[k], lo, inv_cell, ncell), cell_start, cell_end,
                           ncell, segs, 0)
-            ksum, _ = _gather(x, y, z, pos, pos, rho, rho, mass, kind, segs, 0, False, dummy, not boundary)
-            out[k] = ksum
+            ksum, _, ssum = _gather(x, y, z, pos, pos, rho, rho, mass, kind, segs, 0, False, dummy, not boundary,
+                                    boundary)
+            out[k] = ssum if boundary else ksum
 
     @numba.njit(cache=False, parallel=True)
     def elevation(gauges, z0, z1, dz, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell,
@@ -148,7 +162,7 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
             segs = np.empty((1, NSEG, 2), np.int64)
             cell_segments(point_cell(p, lo, inv_cell, ncell), cell_start, cell_end, ncell,
                           segs, 0)
-            s, _ = _gather(x, y, z, pos, pos, rho, rho, mass, kind, segs, 0, False, dummy, True)
+            s, _, _ = _gather(x, y, z, pos, pos, rho, rho, mass, kind, segs, 0, False, dummy, True, False)
             ks[g, k] = s
         for g in range(ng):
             top = -1
