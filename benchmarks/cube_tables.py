@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from tsunamicase.compare import moving_mean
 from tsunamicase.results import read_dataset
 
 THESIS_52 = {  # (aisle in D, H/h0) -> {yaw: P/(rho g h0)}, THESIS_FACTS Table 5.2
@@ -45,10 +46,9 @@ def case_parameters(ds) -> dict:
                 g=float(case.get("fluid", {}).get("gravity", 9.81)))
 
 
-def moving_mean(x, t) -> np.ndarray:
+def smooth(x, t) -> np.ndarray:
     """The SMOOTH_S moving mean of a series sampled at times t (no overshoot at the impact's rise)."""
-    k = max(int(round(SMOOTH_S / (t[1] - t[0]))), 1)
-    return np.convolve(x, np.ones(k) / k, mode="same")
+    return moving_mean(x, round(SMOOTH_S / (t[1] - t[0])))
 
 
 def front_force(ds) -> np.ndarray:
@@ -78,7 +78,7 @@ def face_peaks(ds, par) -> dict:
     for surf in ds.surface.values:
         sel = ds.probe_surface.values == surf
         p = ds.pressure.values[:, sel]
-        filt = np.array([moving_mean(p[:, j], t).max() for j in range(p.shape[1])])
+        filt = np.array([smooth(p[:, j], t).max() for j in range(p.shape[1])])
         inner = off_edge(ds, sel)
         out[str(surf).split(".")[-1]] = (float(p.max()) / norm, float(filt.max()) / norm,
                                          float(filt[inner].max()) / norm if inner.any() else float("nan"),
@@ -128,7 +128,7 @@ def figure(runs: list, path: Path) -> None:
         f = front_force(ds)
         label = f"yaw {par['yaw']:g}, H/h0 {par['ratio']:g}"
         line, = ax_f.plot(t, f / 1e3, lw=0.5, alpha=0.4)
-        ax_f.plot(t, moving_mean(f, t) / 1e3, color=line.get_color(), lw=1.5, label=label)
+        ax_f.plot(t, smooth(f, t) / 1e3, color=line.get_color(), lw=1.5, label=label)
         key = (round(par["aisle_D"]), round(par["ratio"], 1))
         marker, style = MARK.get(key[1], ("o", "--"))
         for face, (_, filt, _, _) in peaks.items():

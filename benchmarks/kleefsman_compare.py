@@ -22,6 +22,7 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from tsunamicase.compare import first_sample_above, moving_mean
 from tsunamicase.results import read_dataset
 
 DATA = Path(__file__).resolve().parents[2] / "shared" / "data" / "kleefsman_2005_spheric_test2"
@@ -38,11 +39,6 @@ def experiment() -> dict[str, np.ndarray]:
     return {c: d[:, i] for i, c in enumerate(cols)}
 
 
-def first_above(t: np.ndarray, y: np.ndarray, level: float) -> float:
-    above = np.nonzero(y > level)[0]
-    return float(t[above[0]]) if above.size else float("nan")
-
-
 def window_mean(t: np.ndarray, y: np.ndarray, lo: float, hi: float) -> float:
     sel = (t >= lo) & (t <= hi)
     return float(np.mean(y[sel]))
@@ -52,10 +48,6 @@ def rms_difference(t_sim, y_sim, t_exp, y_exp, lo, hi) -> float:
     """RMS of sim - exp on the simulation's samples in [lo, hi] (the measurement interpolated)."""
     sel = (t_sim >= lo) & (t_sim <= min(hi, t_exp[-1]))
     return float(np.sqrt(np.mean((y_sim[sel] - np.interp(t_sim[sel], t_exp, y_exp)) ** 2)))
-
-
-def moving_mean(y: np.ndarray, n: int) -> np.ndarray:
-    return np.convolve(y, np.ones(n) / n, mode="same")
 
 
 def compare(ds, exp) -> list[tuple]:
@@ -73,7 +65,7 @@ def compare(ds, exp) -> list[tuple]:
         rows.append((p, {
             "peak_kPa": (ys[i] / 1e3, ye[j] / 1e3, float(np.max(moving_mean(ye, n5)[first[1]])) / 1e3),
             "t_peak_s": (float(t[i]), float(te[j])),
-            "arrival_s": (first_above(t, ys, 1e3), first_above(te, ye, 1e3)),
+            "arrival_s": (first_sample_above(t, ys, 1e3), first_sample_above(te, ye, 1e3)),
             "steady_kPa": (window_mean(t, ys, *steady) / 1e3, window_mean(te, ye, *steady) / 1e3),
             "rms_kPa": rms_difference(t, ys, te, ye, *cmp_p) / 1e3,
         }))
@@ -81,7 +73,7 @@ def compare(ds, exp) -> list[tuple]:
         ys = ds.elevation.sel(gauge=g).values
         ye = exp[g]
         rows.append((g, {
-            "arrival_s": (first_above(t, ys, 0.02), first_above(te, ye, 0.02)) if g != "H4" else None,
+            "arrival_s": (first_sample_above(t, ys, 0.02), first_sample_above(te, ye, 0.02)) if g != "H4" else None,
             "mean_m": (window_mean(t, ys, *cmp_h), window_mean(te, ye, *cmp_h)),
             "rms_m": rms_difference(t, ys, te, ye, *cmp_h),
         }))

@@ -12,6 +12,7 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from tsunamicase.compare import moving_mean
 from tsunamicase.results import read_dataset
 
 DATA = Path(__file__).resolve().parents[2] / "shared" / "data"
@@ -57,7 +58,7 @@ def wall_figure(dirs, out):
         T = ds.time.values * np.sqrt(G / H)
         P = ds.pressure.sel(probe="P1").values / (1000 * G * H)
         k = max(1, int(round(0.02 / float(ds.time[1] - ds.time[0]))))  # 20 ms running mean for legibility
-        Ps = np.convolve(P, np.ones(k) / k, mode="same")
+        Ps = moving_mean(P, k)
         ax.plot(T, Ps, lw=1, label=f"SPH {ds.attrs.get('boundary', 'dbc')} H/dp = {H / ds.attrs['dp']:.0f}")
     ax.set_xlim(2, 7.5)
     ax.set_xlabel("T = t sqrt(g/H)")

@@ -144,6 +144,19 @@ def first_crossing(t: np.ndarray, v: np.ndarray, level: float) -> float:
     return float(t[k - 1] + f * (t[k] - t[k - 1]))
 
 
+def first_sample_above(t: np.ndarray, v: np.ndarray, level: float) -> float:
+    """Time of the first sample strictly above level (no interpolation); nan if none."""
+    above = np.nonzero(np.asarray(v) > level)[0]
+    return float(t[above[0]]) if above.size else math.nan
+
+
+def moving_mean(v: np.ndarray, n: int) -> np.ndarray:
+    """Centred running mean over n samples, same length (the first and last n/2 samples are averaged
+    with zeros beyond the record)."""
+    n = max(int(n), 1)
+    return np.convolve(v, np.ones(n) / n, mode="same")
+
+
 def integrate(t: np.ndarray, v: np.ndarray, a: float, b: float) -> float:
     """Trapezoidal integral of the piecewise-linear series over [a, b] (clipped to the record)."""
     if not (np.isfinite(a) and np.isfinite(b)) or len(t) < 2:

@@ -21,14 +21,10 @@ import numpy as np
 import pytest
 
 from tests.sph_runs import run_cached
+from tsunamicase.compare import first_sample_above
 
 LATE_MAX = 0.09  # s
 EARLY_MAX = 0.02  # s
-
-
-def first_above(t, y, level):
-    i = np.nonzero(np.asarray(y) > level)[0]
-    return float(t[i[0]]) if i.size else float("nan")
 
 
 @pytest.fixture(scope="module")
@@ -66,12 +62,12 @@ def test_kleefsman_arrival(run, measured, name):
         sim, level = run.elevation.sel(gauge=name).values, 0.02
     else:
         sim, level = run.pressure.sel(probe=name).values, 1e3
-    t_sim = first_above(t, sim, level)
-    t_exp = first_above(measured["time"], measured[name], level)
+    t_sim = first_sample_above(t, sim, level)
+    t_exp = first_sample_above(measured["time"], measured[name], level)
     assert -EARLY_MAX <= t_sim - t_exp <= LATE_MAX, (name, t_sim, t_exp)
 
 
 def test_kleefsman_face_fills_from_the_bottom(run):
     t = run.time.values
-    arrivals = [first_above(t, run.pressure.sel(probe=p).values, 1e3) for p in ("P2", "P3", "P4")]
+    arrivals = [first_sample_above(t, run.pressure.sel(probe=p).values, 1e3) for p in ("P2", "P3", "P4")]
     assert arrivals == sorted(arrivals), arrivals
