@@ -162,3 +162,14 @@ def test_cli_compare(tmp_path):
     assert (a / "compare.md").is_file() and (a / "figures" / "compare_pressure_P1.png").is_file()
     bad = CliRunner().invoke(app, ["compare", str(tmp_path / "nope")])
     assert bad.exit_code == 2
+
+
+def test_first_sample_above_and_moving_mean():
+    t = np.arange(6) * 0.1
+    v = np.array([0.0, 0.5, 1.0, 2.0, 1.0, 0.0])
+    assert C.first_sample_above(t, v, 1.0) == pytest.approx(0.3)   # strictly above: not the 1.0 at 0.2
+    assert math.isnan(C.first_sample_above(t, v, 5.0))
+    m = C.moving_mean(v, 3)
+    np.testing.assert_allclose(m[1:-1], [(v[k - 1] + v[k] + v[k + 1]) / 3 for k in range(1, 5)])
+    assert m[0] == pytest.approx((v[0] + v[1]) / 3)                 # zeros beyond the record
+    np.testing.assert_array_equal(C.moving_mean(v, 0), v)           # a window under one sample: the series
