@@ -22,9 +22,9 @@ that solid, so S_f stays under 0.5 in full water and the point would read dry fo
 the fluid can fill: wet when S_f >= 0.5 (1 - S_s), S_s the kernel sum of the boundary
 particles (which fill the solid on the same lattice) at the point, and 1 - S_s no less
 than 0.5 (both sums in one neighbour pass: ``sample_points`` in kernels/interpolate.py). In
-open water S_s = 0 and the rule is DualSPHysics'. Velocity probes follow the same rule. Water thinner than the
-kernel's radius 2h stays unresolved: its support is cut by the bed and the free surface
-(the cube's bore at dp = 0.1 is 2.8 dp deep; its faces' bottom 0.1 m still read dry).
+open water S_s = 0 and the rule is DualSPHysics'. Velocity probes follow the same rule. Water
+thinner than the kernel's radius 2h stays unresolved: its support is cut by the bed and the free
+surface (the cube's bore at dp = 0.1 is 2.8 dp deep; its faces' bottom 0.1 m still read dry).
 """
 
 from __future__ import annotations
