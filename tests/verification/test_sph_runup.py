@@ -60,9 +60,10 @@ def lab_runup(data_dir, hd: float, half_width: float) -> float:
 # counted in the floor particles' continuity (rates.py), R/d was 0.602 (+10.9 %): the floor at
 # the paddle's foot fell to rho0 and let the stroke's water down into it (docs/validation.md).
 # The number is one draw from a spread: the same wave on a beach ending at 5, 6 or 7 m instead of
-# 4 m (which shifts the slope's boundary particles by under 0.14 dp) runs up to 0.676, 0.556 and
-# 0.597 (0.615 +- 0.05 over the four); at d/dp = 30, 0.679 (+25 %). This flume stays the test's, as
-# it is deterministic; moving the beach's end until it passes would pick a draw.
+# 4 m (which shifts the slope's boundary particles along it, by up to 0.44 dp at the shoreline)
+# runs up to 0.676, 0.556 and 0.597 (0.615 +- 0.05 over the four); at d/dp = 30, 0.679 (+25 %).
+# This flume stays the test's, as it is deterministic; moving the beach's end until it passes would
+# pick a draw.
 RUNUP_OUT_OF_TOLERANCE = {0.3: "breaking run-up R/d +16 % at d/dp = 20 (limit 15 %): docs/validation.md"}
 
 
