@@ -37,8 +37,8 @@ def flume(height: float, flat: float, dp: float, end: float, x_end: float) -> tu
 # H/d: (overrides, half width of the H/d window for the reference fit). Only the breaking wave is
 # tested: the non-breaking one, flume(0.012, 4.0, 0.015, 14.0, 3.0) at H/d = 0.04, arrives at the
 # toe at its target height (12.2 mm) but is under one particle high (H/dp = 0.8), and its swash
-# reaches R/d = 0.052 against the measured 0.156 (-67 %, 763 s single-threaded); it needs a d/dp the
-# CI cannot afford (docs/validation.md).
+# reaches R/d = 0.052 against the measured 0.156 (-67 %, 763 s single-threaded); at d/dp = 40
+# (dp 0.0075, 6,821 s) 0.078 (-50 %): it needs a d/dp the CI cannot afford (docs/validation.md).
 RUNS = {
     0.3: (flume(0.09, 2.0, 0.015, 10.0, 4.0), 0.05),
 }
