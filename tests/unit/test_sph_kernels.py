@@ -443,14 +443,12 @@ def test_point_interpolation_matches_numpy(dim):
                                atol=1e-13)
     assert np.all(p_out[~wet] == 0) and np.all(v_out[~wet] == 0)
     ks2 = np.empty(P)
-    ksum_fn(pts, sp, sr, sm, sk, cl.cell_start, cl.cell_end, grid.lo, grid.inv_cell, grid.ncell, False, ks2)
+    ksum_fn(pts, sp, sr, sm, sk, cl.cell_start, cl.cell_end, grid.lo, grid.inv_cell, grid.ncell, ks2)
     np.testing.assert_allclose(ks2, S, rtol=1e-12, atol=1e-15)
     # the boundary particles' kernel sum (the solid share of a probe's support)
     assert (sk != 0).sum() > 10
-    ksum_fn(pts, sp, sr, sm, sk, cl.cell_start, cl.cell_end, grid.lo, grid.inv_cell, grid.ncell, True, ks2)
     Sb = (w * ((sk != 0) * sm / sr)[None, :]).sum(1)
     assert (Sb > 0).sum() > 5
-    np.testing.assert_allclose(ks2, Sb, rtol=1e-12, atol=1e-15)
     # open_min 0.5: the same pass sums the boundary particles and the limit is 0.5 max(1 - Sb, 0.5)
     sample(pts, sp, sv, sr, press, sm, sk, cl.cell_start, cl.cell_end, grid.lo, grid.inv_cell, grid.ncell, 0.5,
            0.5, p_out, v_out, ks, solid)
@@ -501,8 +499,8 @@ def test_interpolator_refuses_a_grid_with_another_reach():
     _, ksum, _ = make_interpolator(2, "wendland", 0.05)
     with pytest.raises(ValueError):
         ksum(pts, pos, one, one, kind, cl.cell_start, cl.cell_end, grid.lo, grid.inv_cell,
-             grid.ncell, False, out)
+             grid.ncell, out)
     _, ksum2, _ = make_interpolator(2, "wendland", 0.05, reach=2)
     ksum2(pts, pos, one, one, kind, cl.cell_start, cl.cell_end, grid.lo, grid.inv_cell,
-          grid.ncell, False, out)
+          grid.ncell, out)
     assert np.all(out > 0)

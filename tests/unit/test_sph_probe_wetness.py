@@ -51,11 +51,13 @@ def test_a_probe_near_the_floor_is_wet_and_one_above_the_water_dry(dim):
     pts = np.array([mid + [zk] for zk in z])
 
     # the plain rule: the point at the floor is dry in full water
-    sample, solid_sum, _ = make_interpolator(dim, "wendland", h)
+    sample, _, _ = make_interpolator(dim, "wendland", h)
     p, v, ks, solid = np.zeros(3), np.zeros((3, dim)), np.zeros(3), np.zeros(3)
     sample(pts, pos, np.zeros((n, dim)), rho, press, mass, kind, cl.cell_start, cl.cell_end, grid.lo,
            grid.inv_cell, grid.ncell, KC_LIMIT, 1.0, p, v, ks, np.zeros(3))
-    solid_sum(pts, pos, rho, mass, kind, cl.cell_start, cl.cell_end, grid.lo, grid.inv_cell, grid.ncell, True, solid)
+    # the boundary particles' kernel sum at the points, from the open-share pass (its p is not used)
+    sample(pts, pos, np.zeros((n, dim)), rho, press, mass, kind, cl.cell_start, cl.cell_end, grid.lo,
+           grid.inv_cell, grid.ncell, KC_LIMIT, 0.5, np.zeros(3), np.zeros((3, dim)), np.zeros(3), solid)
     assert ks[0] < KC_LIMIT and p[0] == 0.0
     assert 0.3 < solid[0] < 0.6 and solid[1] == 0.0       # half the floor point's support is floor
     assert ks[0] >= KC_LIMIT * (1.0 - solid[0])           # ... and the water fills the rest

@@ -15,8 +15,8 @@ Values use FLUID particles only, as DualSPHysics' MeasureTool.
   open_min)``: the fluid must fill ``kc_limit`` of what the walls leave open. ``open_min >= 1``
   is DualSPHysics' plain KClimit rule ``S < kc_limit`` (S_s is then not computed, solid_out 0).
   ``p_out`` (P,), ``v_out`` (P, dim) float64.
-* ``kernel_sum_points(points, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, boundary, out)``:
-  S only; over the BOUNDARY particles instead when ``boundary`` is True.
+* ``kernel_sum_points(points, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, out)``:
+  S only.
 * ``elevation(gauges, z0, z1, dz, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, threshold,
   out)``: gauges (G, dim-1) float64 = the horizontal position (x) or (x, y) of each vertical
   line; z0, z1 (G,) float64 the bottom (bed) and top of the scan; dz the scan step (dp/2).
@@ -119,7 +119,7 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
                     v_out[k, d] = 0.0
 
     @numba.njit(cache=False, parallel=True)
-    def kernel_sum_points(points, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, boundary, out):
+    def kernel_sum_points(points, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, out):
         _check_grid(inv_cell)
         dummy = np.zeros(0)
         for k in prange(points.shape[0]):
@@ -129,9 +129,8 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
             segs = np.empty((1, NSEG, 2), np.int64)
             cell_segments(point_cell(points[k], lo, inv_cell, ncell), cell_start, cell_end,
                           ncell, segs, 0)
-            ksum, _, ssum = _gather(x, y, z, pos, pos, rho, rho, mass, kind, segs, 0, False, dummy, not boundary,
-                                    boundary)
-            out[k] = ssum if boundary else ksum
+            ksum, _, _ = _gather(x, y, z, pos, pos, rho, rho, mass, kind, segs, 0, False, dummy, True, False)
+            out[k] = ksum
 
     @numba.njit(cache=False, parallel=True)
     def elevation(gauges, z0, z1, dz, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell,
