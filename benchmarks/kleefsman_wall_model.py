@@ -17,11 +17,11 @@ from pathlib import Path
 
 import numpy as np
 import yaml
+from kleefsman_compare import experiment, window_mean  # this script's neighbour in benchmarks/
 
 from tsunamicase.results import read_dataset
 
 ROOT = Path(__file__).resolve().parents[1]
-DATA = ROOT.parent / "shared" / "data" / "kleefsman_2005_spheric_test2"
 FACE_X = 0.8245  # the box face P1-P4 sit on (normal +x)
 OFFSETS_H = (0.5, 1.5, 2.0, 3.0)
 WINDOW = (0.6, 1.2)  # s
@@ -49,19 +49,18 @@ def write_cases(out: Path, dp: float, end: float) -> list[Path]:
 
 
 def table(runs: list[str]) -> str:
-    d = np.loadtxt(DATA / "kleefsman_test2_experiment.csv", delimiter=",", skiprows=1)
-    te = d[:, 0]
+    exp = experiment()
     lines = []
     for run in runs:
         ds = read_dataset(Path(run) / "sph.nc")
         t = ds.time.values
         hi = min(WINDOW[1], float(t[-1]))
-        sel, sel_e = (t >= WINDOW[0]) & (t <= hi), (te >= WINDOW[0]) & (te <= hi)
+        sel = (t >= WINDOW[0]) & (t <= hi)
         lines.append(f"### {run}: boundary {ds.attrs.get('boundary', 'dbc')}, dp = {ds.attrs['dp']} m, "
                      f"mean {WINDOW[0]}-{hi:g} s [kPa] (share of negative samples)")
         names = [str(n) for n in ds.probe.values]
         for k in range(1, 5):
-            row = [f"P{k} measured {d[sel_e, k].mean() / 1e3:.2f}"]
+            row = [f"P{k} measured {window_mean(exp['time'], exp[f'P{k}'], WINDOW[0], hi) / 1e3:.2f}"]
             for n in names:
                 if n == f"P{k}" or n.startswith(f"P{k}_"):
                     v = ds.pressure.sel(probe=n).values[sel]
