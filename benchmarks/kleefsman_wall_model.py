@@ -1,8 +1,8 @@
 """Kleefsman's box face under DBC and mDBC: the post-impact pressure against the distance from the face.
 
 ``python benchmarks/kleefsman_wall_model.py cases DIR [--dp 0.04] [--end 1.2]`` writes
-DIR/kleefsman_dbc.yaml and DIR/kleefsman_mdbc.yaml: cases/kleefsman_3d.yaml at that dp and end
-time with the face probes P1-P4 only, plus interior probes in front of each at 0.5, 1.5, 2 and 3
+DIR/kleefsman_dbc.yaml, DIR/kleefsman_mdbc.yaml and DIR/kleefsman_mdbc1.yaml (mDBC's zeroth- and
+first-order ghost density): cases/kleefsman_3d.yaml at that dp and end time with the face probes P1-P4 only, plus interior probes in front of each at 0.5, 1.5, 2 and 3
 smoothing lengths h = sqrt(3) dp from the face (named P1_o0p5, ...; the face probes themselves
 sample at h). ``python benchmarks/kleefsman_wall_model.py table RUN...`` prints, per run, the mean
 pressure over 0.6-1.2 s (clipped to the run) of every probe, next to the measured mean.
@@ -40,8 +40,11 @@ def write_cases(out: Path, dp: float, end: float) -> list[Path]:
     case["time"]["end"] = end
     out.mkdir(parents=True, exist_ok=True)
     paths = []
-    for wall in ("dbc", "mdbc"):
-        case["solver"]["sph"]["boundary"] = wall
+    for wall, order in (("dbc", None), ("mdbc", 0), ("mdbc1", 1)):
+        case["solver"]["sph"]["boundary"] = wall[:4] if order is not None else wall
+        case["solver"]["sph"].pop("mdbc_order", None)
+        if order:
+            case["solver"]["sph"]["mdbc_order"] = order
         path = out / f"kleefsman_{wall}.yaml"
         path.write_text(yaml.safe_dump(case, sort_keys=False))
         paths.append(path)
@@ -56,7 +59,7 @@ def table(runs: list[str]) -> str:
         t = ds.time.values
         hi = min(WINDOW[1], float(t[-1]))
         sel = (t >= WINDOW[0]) & (t <= hi)
-        lines.append(f"### {run}: boundary {ds.attrs.get('boundary', 'dbc')}, dp = {ds.attrs['dp']} m, "
+        lines.append(f"### {run}: boundary {ds.attrs.get('boundary', 'dbc')}{ds.attrs.get('mdbc_order', '')}, dp = {ds.attrs['dp']} m, "
                      f"mean {WINDOW[0]}-{hi:g} s [kPa] (share of negative samples)")
         names = [str(n) for n in ds.probe.values]
         for k in range(1, 5):

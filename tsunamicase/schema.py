@@ -262,6 +262,9 @@ class SPHOptions(Strict):
     boundary: Literal["dbc", "mdbc"] = Field("dbc", description="boundary particles: 'dbc' (density by continuity, "
                                              "DualSPHysics' classic DBC) or 'mdbc' (density from a ghost node "
                                              "mirrored into the fluid, English et al. 2021)")
+    mdbc_order: Literal[0, 1] = Field(0, description="mdbc ghost density: 0 the Shepard pressure plus the "
+                                      "hydrostatic difference, 1 English et al.'s first-order (linearly "
+                                      "extrapolated) density")
     boundary_layers: int | None = Field(None, ge=1, description="boundary particle layers (default: enough for "
                                         "the kernel support)")
     probe_offset: float | None = Field(None, ge=0, description="wall probes sample this many dp into the fluid "

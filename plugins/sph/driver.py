@@ -88,7 +88,7 @@ class SPHRun:
 
             self.evaluator = GhostDensityEvaluator(self.evaluator, dim=dim, kernel=o.kernel, h=self.h,
                                                    rho0=scene.rho0, c0=self.c0, g=scene.g, periodic_axis=pax,
-                                                   period=period)
+                                                   period=period, order=o.mdbc_order)
         self.integrator = make_integrator(o.integrator, self.evaluator, h=self.h, c0=self.c0, rho0=scene.rho0,
                                           cfl=o.cfl, move_boundary=self._move if self.motion else None,
                                           shepard_every=o.shepard_every)
@@ -145,6 +145,8 @@ class SPHRun:
             "boundary": self.opts.boundary,
             "boundary_layers": self.info["layers"], "probe_offset_dp": self.probe_offset, "t_reached": float(st.t), "threads": numba.get_num_threads(),
         }
+        if self.opts.boundary == "mdbc":
+            attrs["mdbc_order"] = int(self.opts.mdbc_order)
         return build_dataset(self.scene, self.series, attrs)
 
     # ------------------------------------------------------------------ checkpoints
