@@ -10,6 +10,7 @@ names, positions, normals and tributary weights (m² in 3-D, m per metre of widt
 
 from __future__ import annotations
 
+import math
 import warnings
 from dataclasses import dataclass, field
 
@@ -166,6 +167,13 @@ def _resolve(case, problems, warns) -> Scene:
             raise GeometryError("domain.tank", f"the tank spans {n_axis.max():.3g} particle spacings along an axis; "
                                 f"at most {MAX_CELLS_PER_AXIS:.0e} are supported (check the units: metres)")
         tank = tank_structure(lo, hi)
+        for d in range(dim - 1):  # the particle lattice starts at the tank's min corner; the roof is open
+            frac = n_axis[d] - math.floor(n_axis[d] + 1e-9)
+            if 1e-6 < frac < 1 - 1e-6:
+                axis = "xyz"[d] if dim == 3 else "x"
+                warns.append(("domain.tank.max", f"the tank's {axis} extent ({hi[d] - lo[d]:.6g} m) is "
+                              f"{n_axis[d]:.4g} dp, not a whole number: the SPH particle lattice puts its "
+                              f"{axis}-max wall up to dp/2 ({0.5 * dp:.3g} m) from {hi[d]:.6g} m"))
     periodic = None
     if s.domain is not None and s.domain.periodic is not None:
         periodic = {"x": 0, "y": 1}[s.domain.periodic]

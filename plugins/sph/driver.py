@@ -122,7 +122,7 @@ class SPHRun:
         cells = self.evaluator.neighbours(st)
         press = np.empty_like(st.rho)
         self.evaluator.pressure_all(st.rho, press)
-        vals = self.measure(st, press, cells, self.scene.tank_lo, self.scene.tank_hi)
+        vals = self.measure(st, press, cells, self.info["wall_lo"], self.info["wall_hi"])
         vals["dt"] = np.array(st.dt if st.dt is not None else np.nan)
         vals["time"] = np.array(self.times[self.k])
         for k, v in vals.items():

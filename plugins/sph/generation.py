@@ -66,6 +66,24 @@ def lattice_box(scene, layers: int, paddle_x0: float | None):
     return glo, n, axes
 
 
+def lattice_walls(scene, axes) -> tuple[np.ndarray, np.ndarray]:
+    """The tank walls' surfaces as the lattice builds them: half a site beyond the outermost open
+    site of each axis. They are the tank's own unless its extent is not a whole number of dp (the
+    lattice starts at the min corner, so a max wall moves by up to dp/2; scene validation warns).
+    The roof stays the tank's top; a periodic axis keeps the tank's bounds."""
+    lo = scene.tank_lo.astype(float).copy()
+    hi = scene.tank_hi.astype(float).copy()
+    half = 0.5 * scene.dp
+    for d in range(scene.dim):
+        if d == scene.periodic_axis:
+            continue
+        a = axes[d][(axes[d] >= scene.tank_lo[d]) & (axes[d] <= scene.tank_hi[d])]
+        lo[d] = a.min() - half
+        if d < scene.dim - 1:
+            hi[d] = a.max() + half
+    return lo, hi
+
+
 def generate(scene, h: float, layers: int, paddle: float | None = None, hydrostatic_c0: float | None = None,
              gamma: float = 7.0) -> Particles:
     """All particles of the scene. ``paddle``: x of a piston's face at t = 0 (water only in front)."""
@@ -170,7 +188,9 @@ def generate(scene, h: float, layers: int, paddle: float | None = None, hydrosta
         gh = np.concatenate([gh, bg])
         n_bnd += len(bp)
     mass = np.full(len(out_pos), scene.rho0 * dp ** dim)
-    info = {"n_fluid": int(fluid.sum()), "n_boundary": n_bnd, "layers": layers}
+    wall_lo, wall_hi = lattice_walls(scene, axes)
+    info = {"n_fluid": int(fluid.sum()), "n_boundary": n_bnd, "layers": layers, "wall_lo": wall_lo,
+            "wall_hi": wall_hi}
     return Particles(out_pos, kind, rho, mass, tags, gh, info)
 
 

@@ -59,3 +59,22 @@ def test_flat_floor_is_the_lattice():
     b = np.unique(np.round(p1.pos / 1e-9).astype(np.int64), axis=0)
     assert len(a) == len(p0.pos) and len(b) == len(p1.pos)
     assert np.array_equal(a, b)
+
+
+@pytest.mark.parametrize("length, wall", [(0.8, 0.8), (0.805, 0.8), (0.815, 0.82)])
+def test_tank_walls_where_the_lattice_puts_them(length, wall):
+    # the lattice starts at the tank's min corner: a length that is not a whole number of dp (0.02 m)
+    # moves the max wall to the nearest site face, and validation warns about it
+    loaded = load_case(CASES / "hydrostatic_2d.yaml", ["resolution.dp=0.02", f"domain.tank.max=[{length}, 0.6]",
+                                                      "water=[{block: {min: [0.0, 0.0], max: [%g, 0.3]}}]" % length])
+    scene, _ = prepare(loaded)
+    assert any(k == "domain.tank.max" and "lattice" in m for k, m in scene.warnings) == (wall != length)
+    h = 1.2 * np.sqrt(2) * scene.dp
+    p = generate(scene, h, boundary_layers(h, scene.dp, None))
+    assert p.info["wall_hi"][0] == pytest.approx(wall, abs=1e-12)
+    assert p.info["wall_lo"][0] == pytest.approx(0.0, abs=1e-12) and p.info["wall_hi"][1] == 0.6
+    fluid = p.kind == FLUID
+    # the water fills the tank up to dp/2 from the lattice's wall, whose first layer is dp/2 beyond it
+    assert p.pos[fluid, 0].max() == pytest.approx(wall - 0.01, abs=1e-12)
+    beyond = p.pos[(p.kind == BOUNDARY) & (p.pos[:, 0] > wall - 1e-9), 0]
+    assert beyond.min() == pytest.approx(wall + 0.01, abs=1e-12)
