@@ -265,10 +265,6 @@ class SPHOptions(Strict):
     mdbc_order: Literal[0, 1] = Field(0, description="mdbc ghost density: 0 the Shepard pressure plus the "
                                       "hydrostatic difference, 1 English et al.'s first-order (linearly "
                                       "extrapolated) density")
-    mdbc_velocity: Literal["wall", "free_slip", "no_slip"] = Field(
-        "wall", description="mdbc boundary particles' velocity: 'wall' the wall's own (English et al.), "
-        "'free_slip' / 'no_slip' the fluid velocity at the ghost node mirrored (normal component / all of it "
-        "reversed relative to the wall)")
     boundary_layers: int | None = Field(None, ge=1, description="boundary particle layers (default: enough for "
                                         "the kernel support)")
     probe_offset: float | None = Field(None, ge=0, description="wall probes sample this many dp into the fluid "

@@ -17,13 +17,6 @@ fit, extrapolated back to the particle, falling back to the Shepard density wher
 fills too thin a band of the ghost's support (DualSPHysics' determinant limit, 1e-3). Both
 clamp the particle's pressure at 0 (density >= rho0), as DBC's wall does not pull the fluid.
 
-The boundary particles' velocity (``mdbc_velocity``): ``wall`` keeps the wall's own (English et
-al.; a fixed wall's particles stay at rest). ``free_slip`` and ``no_slip`` give each particle the
-mirror image of the fluid velocity at its ghost, relative to the wall: the normal component
-reversed (free slip), or the whole of it (no slip, DualSPHysics' mDBC2 no-slip). Either way a fluid
-particle approaching the wall meets boundary particles approaching it, so its continuity and the
-artificial viscosity resist the approach as they would between two fluid particles.
-
 Ghost offsets come from the generation lattice (``generation.ghost_offsets``): the nearest open
 lattice site of each solid site gives the normal, the wall surface lies half a site
 beyond the last solid one, and the ghost is the particle mirrored across it.
@@ -75,43 +68,12 @@ def _set_boundary_density_linear(rho, idx, rho_ghost, order, rho0):
         rho[idx[k]] = r if r > rho0 else rho0
 
 
-VELOCITY_MODES = {"wall": 0, "free_slip": 1, "no_slip": 2}
-
-
-@numba.njit(cache=True, parallel=True)
-def _set_boundary_velocity(vel, idx, ghost, vwall, v_ghost, ks, wet, mode):
-    """Boundary particle ``idx[k]`` gets ``v_w + M (v_g - v_w)``: M reflects the component along the
-    ghost offset (mode 1) or reverses all (mode 2); a dry ghost (kernel sum < wet) gives ``v_w``."""
-    dim = vel.shape[1]
-    for k in prange(idx.shape[0]):
-        i = idx[k]
-        if ks[k] < wet:
-            for d in range(dim):
-                vel[i, d] = vwall[i, d]
-            continue
-        if mode == 2:
-            for d in range(dim):
-                vel[i, d] = 2.0 * vwall[i, d] - v_ghost[k, d]
-            continue
-        n2 = 0.0
-        vn = 0.0
-        for d in range(dim):
-            n2 += ghost[i, d] * ghost[i, d]
-            vn += (v_ghost[k, d] - vwall[i, d]) * ghost[i, d]
-        f = 2.0 * vn / n2 if n2 > 0.0 else 0.0
-        for d in range(dim):
-            vel[i, d] = v_ghost[k, d] - f * ghost[i, d]
-
-
 class GhostDensityEvaluator(ForceEvaluator):
     """A ForceEvaluator that sets boundary densities from their ghost nodes after each rebuild."""
 
     def __init__(self, base: ForceEvaluator, *, dim, kernel, h, rho0, c0, g, gamma=7.0, periodic_axis=None,
-                 period=None, order=0, velocity="wall"):
+                 period=None, order=0):
         self.__dict__.update(base.__dict__)
-        if velocity not in VELOCITY_MODES:
-            raise ValueError(f"mdbc velocity must be one of {sorted(VELOCITY_MODES)}, got {velocity!r}")
-        self.velocity_mode = VELOCITY_MODES[velocity]
         if order not in (0, 1):
             raise ValueError(f"mdbc order must be 0 or 1, got {order!r}")
         self.order = order
@@ -139,8 +101,6 @@ class GhostDensityEvaluator(ForceEvaluator):
                         order)
             _set_boundary_density_linear(state.rho, idx, rho_g, order, self.rho0)
             self.orders = order
-            if self.velocity_mode:
-                self._mirror_velocity(state, cl, pts, idx)
             return cl
         press = np.empty_like(state.rho)
         self._press(state.rho, press)
@@ -154,17 +114,4 @@ class GhostDensityEvaluator(ForceEvaluator):
                     cl.cell_end, g.lo, g.inv_cell, g.ncell, 0.0, 1.0, p, v, ks, solid)
         _set_boundary_density(state.rho, state.kind, state.pos, ghost, p, ks, self.rho0, self.g, self.B,
                               self.inv_gamma, GHOST_WET)
-        if self.velocity_mode:
-            _set_boundary_velocity(state.vel, np.flatnonzero(bnd), ghost, state.extra["wall_vel"], v, ks, GHOST_WET,
-                                   self.velocity_mode)
         return cl
-
-    def _mirror_velocity(self, state, cl, pts, idx):
-        nb = idx.shape[0]
-        p, v, ks, solid = np.zeros(nb), np.zeros((nb, state.dim)), np.zeros(nb), np.zeros(nb)
-        press = np.zeros_like(state.rho)  # the pressure is not used here
-        g = self.grid
-        self.sample(pts, state.pos, state.vel, state.rho, press, state.mass, state.kind, cl.cell_start,
-                    cl.cell_end, g.lo, g.inv_cell, g.ncell, 0.0, 1.0, p, v, ks, solid)
-        _set_boundary_velocity(state.vel, idx, state.extra["ghost"], state.extra["wall_vel"], v, ks, GHOST_WET,
-                               self.velocity_mode)

@@ -88,16 +88,13 @@ class SPHRun:
 
             self.evaluator = GhostDensityEvaluator(self.evaluator, dim=dim, kernel=o.kernel, h=self.h,
                                                    rho0=scene.rho0, c0=self.c0, g=scene.g, periodic_axis=pax,
-                                                   period=period, order=o.mdbc_order,
-                                                   velocity=o.mdbc_velocity)
+                                                   period=period, order=o.mdbc_order)
         self.integrator = make_integrator(o.integrator, self.evaluator, h=self.h, c0=self.c0, rho0=scene.rho0,
                                           cfl=o.cfl, move_boundary=self._move if self.motion else None,
                                           shepard_every=o.shepard_every)
         extra = {"id": np.arange(len(parts.pos)), "tag": parts.tag}
         if o.boundary == "mdbc":
             extra["ghost"] = parts.ghost
-            if o.mdbc_velocity != "wall":
-                extra["wall_vel"] = np.zeros_like(parts.pos)  # the walls' own velocity (the paddle's: _move)
         if self.motion is not None:
             extra["x_rest"] = parts.pos[:, 0].copy()
         self.state = ParticleState(parts.pos, np.zeros_like(parts.pos), parts.rho, parts.mass, parts.kind,
@@ -118,8 +115,6 @@ class SPHRun:
         m = state.extra["tag"] == TAG_PADDLE
         state.pos[m, 0] = state.extra["x_rest"][m] + X
         state.vel[m, 0] = U
-        if "wall_vel" in state.extra:
-            state.extra["wall_vel"][m, 0] = U
 
     # ------------------------------------------------------------------ outputs
     def _sample(self):
@@ -152,7 +147,6 @@ class SPHRun:
         }
         if self.opts.boundary == "mdbc":
             attrs["mdbc_order"] = int(self.opts.mdbc_order)
-            attrs["mdbc_velocity"] = self.opts.mdbc_velocity
         return build_dataset(self.scene, self.series, attrs)
 
     # ------------------------------------------------------------------ checkpoints

@@ -86,31 +86,3 @@ def test_ghost_density_matches_numpy_and_a_linear_field(dim):
     # the Shepard fallback is not: it misses the gradient (the test would fail if it were first order)
     zero = order == 0
     assert np.abs(rho_out[zero] - (1000.0 + (pts[zero] + back[zero]) @ slope)).max() > 0.01
-
-
-@pytest.mark.parametrize("dim", [2, 3])
-def test_mirrored_boundary_velocity(dim):
-    from tsunamicase_sph.boundary import VELOCITY_MODES, _set_boundary_velocity
-
-    rng = np.random.default_rng(dim)
-    n = 50
-    ghost = rng.normal(size=(n, dim)) * 0.02
-    vwall = rng.normal(size=(n, dim))
-    vg = rng.normal(size=(n, dim))
-    ks = rng.uniform(0, 1, n)
-    idx = np.arange(n)
-    wet = ks >= 0.1
-    nrm = ghost / np.linalg.norm(ghost, axis=1)[:, None]
-    rel = vg - vwall
-    free = vwall + rel - 2 * (rel * nrm).sum(1)[:, None] * nrm
-    for mode, expect in (("free_slip", free), ("no_slip", vwall - rel)):
-        vel = np.zeros((n, dim))
-        _set_boundary_velocity(vel, idx, ghost, vwall, vg, ks, 0.1, VELOCITY_MODES[mode])
-        np.testing.assert_allclose(vel[wet], expect[wet], rtol=1e-12, atol=1e-14)
-        np.testing.assert_array_equal(vel[~wet], vwall[~wet])
-    # free slip: the tangential part is the ghost's, the normal part relative to the wall reversed
-    vel = np.zeros((n, dim))
-    _set_boundary_velocity(vel, idx, ghost, vwall, vg, ks, 0.1, VELOCITY_MODES["free_slip"])
-    np.testing.assert_allclose(((vel - vwall) * nrm).sum(1)[wet], -(rel * nrm).sum(1)[wet], atol=1e-12)
-    tang = lambda v: v - (v * nrm).sum(1)[:, None] * nrm  # noqa: E731
-    np.testing.assert_allclose(tang(vel)[wet], tang(vg)[wet], atol=1e-12)
