@@ -27,6 +27,8 @@ CASES = Path(__file__).resolve().parents[2] / "cases"
 
 T_CI = "time.end=0.1"
 COARSE_WARNING = "coarser than a tenth of the smallest dimension"  # expected for 3-D structures at CI dp
+# expected where a tank is not a whole number of the CI dp (the recurve flume, 81.4 m, is 325.6 dp at 0.25 m)
+LATTICE_WARNING = "not a whole number"
 
 # id: (case file, CI --set overrides, names that must appear per coordinate)
 RUNS = {
@@ -99,7 +101,7 @@ def test_case_runs_at_ci_setting(run_id, tmp_path):
     case, sets, names = RUNS[run_id]
     loaded = load_case(CASES / case, sets)
     scene, _ = prepare(loaded)
-    assert all(COARSE_WARNING in msg for _, msg in scene.warnings), scene.warnings
+    assert all(COARSE_WARNING in msg or LATTICE_WARNING in msg for _, msg in scene.warnings), scene.warnings
     outcome = run_case(loaded, tmp_path / run_id, quiet=True, progress=False)
     assert outcome.exit_code == 0, (outcome.statuses, outcome.messages)
     ds = read_dataset(tmp_path / run_id / "sph.nc")

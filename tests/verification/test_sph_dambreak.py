@@ -70,8 +70,21 @@ def hydrostatic(tmp_path_factory):
 
 
 def test_hydrostatic_pressure_and_rest(hydrostatic):
-    ds = hydrostatic
-    assert float(ds.time[-1]) >= 10.0
+    assert float(hydrostatic.time[-1]) >= 10.0
+    assert_at_rest(hydrostatic)
+
+
+def test_mdbc_first_order_keeps_the_tank_at_rest(tmp_path):
+    # mDBC's first-order ghost density (kernels/ghost.py) on the same tank, coarser and shorter.
+    # Measured at H/dp = 10 to 4 s: bottom probe +0.97 % (zeroth order +1.29 %), rms speed 2e-4
+    # sqrt(g H), level 0.022 dp; at the case's H/dp = 20 to 10 s +1.08 % (zeroth order +1.17 %)
+    code, ds = run_cached("hydrostatic_2d.yaml", ("resolution.dp=0.04", "time.end=4.0", "solver.sph.boundary=mdbc",
+                                                  "solver.sph.mdbc_order=1"), str(tmp_path))
+    assert code == 0 and ds.attrs["mdbc_order"] == 1
+    assert_at_rest(ds)
+
+
+def assert_at_rest(ds):
     late = ds.time.values >= 2.0  # after settling
     z = ds.probe_position.sel(probe="bottom").values[-1] + ds.attrs["probe_offset_dp"] * ds.attrs["dp"]
     expect = 1000.0 * G * (0.4 - z)  # the probe samples one h above the floor
