@@ -2,10 +2,11 @@
 
 ``python benchmarks/kleefsman_wall_model.py cases DIR [--dp 0.04] [--end 1.2]`` writes
 DIR/kleefsman_dbc.yaml, DIR/kleefsman_mdbc.yaml and DIR/kleefsman_mdbc1.yaml (mDBC's zeroth- and
-first-order ghost density): cases/kleefsman_3d.yaml at that dp and end time with the face probes P1-P4 only, plus interior probes in front of each at 0.5, 1.5, 2 and 3
-smoothing lengths h = sqrt(3) dp from the face (named P1_o0p5, ...; the face probes themselves
-sample at h). ``python benchmarks/kleefsman_wall_model.py table RUN...`` prints, per run, the mean
-pressure over 0.6-1.2 s (clipped to the run) of every probe, next to the measured mean.
+first-order ghost density): cases/kleefsman_3d.yaml at that dp and end time with the face probes
+P1-P4 only, plus interior probes in front of each at 0.5, 1.5, 2 and 3 smoothing lengths
+h = sqrt(3) dp from the face (named P1_o0p5, ...; the face probes themselves sample at h).
+``python benchmarks/kleefsman_wall_model.py table RUN...`` prints, per run, the mean pressure over
+0.6-1.2 s (clipped to the run) of every probe, next to the measured mean.
 docs/validation.md (Kleefsman) holds the result.
 """
 
@@ -59,7 +60,8 @@ def table(runs: list[str]) -> str:
         t = ds.time.values
         hi = min(WINDOW[1], float(t[-1]))
         sel = (t >= WINDOW[0]) & (t <= hi)
-        lines.append(f"### {run}: boundary {ds.attrs.get('boundary', 'dbc')}{ds.attrs.get('mdbc_order', '')}, dp = {ds.attrs['dp']} m, "
+        wall = f"{ds.attrs.get('boundary', 'dbc')}{ds.attrs.get('mdbc_order', '')}"
+        lines.append(f"### {run}: boundary {wall}, dp = {ds.attrs['dp']} m, "
                      f"mean {WINDOW[0]}-{hi:g} s [kPa] (share of negative samples)")
         names = [str(n) for n in ds.probe.values]
         for k in range(1, 5):

@@ -80,7 +80,6 @@ class GhostDensityEvaluator(ForceEvaluator):
         reach = self.grid.reach
         self.sample, _, _ = make_interpolator(dim, kernel, h, periodic_axis, period, reach)
         self.linear = make_ghost_density(dim, kernel, h, periodic_axis, period, reach) if order == 1 else None
-        self.orders = np.zeros(0, np.int64)  # the last evaluation's ladder step per boundary particle (order 1)
         _, _, self._press = make_tait(rho0, c0, gamma)
         self.rho0, self.g = float(rho0), float(g)
         self.B = c0 ** 2 * rho0 / gamma
@@ -100,7 +99,6 @@ class GhostDensityEvaluator(ForceEvaluator):
                         cl.cell_start, cl.cell_end, g.lo, g.inv_cell, g.ncell, GHOST_WET, DET_LIMIT, rho_g, grad,
                         order)
             _set_boundary_density_linear(state.rho, idx, rho_g, order, self.rho0)
-            self.orders = order
             return cl
         press = np.empty_like(state.rho)
         self._press(state.rho, press)
