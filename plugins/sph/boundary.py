@@ -76,7 +76,6 @@ class GhostDensityEvaluator(ForceEvaluator):
         self.__dict__.update(base.__dict__)
         if order not in (0, 1):
             raise ValueError(f"mdbc order must be 0 or 1, got {order!r}")
-        self.order = order
         reach = self.grid.reach
         self.sample, _, _ = make_interpolator(dim, kernel, h, periodic_axis, period, reach)
         self.linear = make_ghost_density(dim, kernel, h, periodic_axis, period, reach) if order == 1 else None

@@ -59,6 +59,12 @@ class CellList:
     occupied: np.ndarray
 
 
+def segment_count(dim: int, periodic_axis: int | None = None, reach: int = 1) -> int:
+    """Row segments per cell in ``make_cells``' layout: (2K+1)^(dim-1) rows of 2K+1 cells, each split
+    in two where it wraps along a periodic x axis (K = ``reach``)."""
+    return (2 * int(reach) + 1) ** (dim - 1) * (2 if periodic_axis == 0 else 1)
+
+
 @memoize_factory
 def make_cells(dim: int, periodic_axis: int | None = None, reach: int = 1):
     """Jitted cell-list builders for ``dim``; returns
@@ -87,7 +93,7 @@ def make_cells(dim: int, periodic_axis: int | None = None, reach: int = 1):
     W = 2 * K + 1
     NROWS = W ** (dim - 1)
     WRAP0 = pax == 0
-    NSEG = NROWS * (2 if WRAP0 else 1)
+    NSEG = segment_count(dim, periodic_axis, K)
     PAX = pax
 
     @numba.njit(cache=False, inline="always")

@@ -30,7 +30,7 @@ import numba
 import numpy as np
 from numba import prange
 
-from .cells import make_cells, make_separation
+from .cells import make_cells, make_separation, segment_count
 from .smoothing import make_kernel
 from ._memo import memoize_factory
 
@@ -72,7 +72,7 @@ def make_ghost_density(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
                        periodic_axis: int | None = None, period: float | None = None, reach: int = 1):
     w_ker, f_ker = make_kernel(kernel_kind, dim, h)
     _, _, point_cell, cell_segments = make_cells(dim, periodic_axis, reach)
-    NSEG = (2 * reach + 1) ** (dim - 1) * (2 if periodic_axis == 0 else 1)
+    NSEG = segment_count(dim, periodic_axis, reach)
     THREE = dim == 3
     ZA = dim - 1
     SUPP2 = (2.0 * float(h)) ** 2
