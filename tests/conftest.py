@@ -14,6 +14,21 @@ SHARED = Path(os.environ.get("TSUNAMICASE_SHARED", ROOT.parent / "shared"))
 DATA = SHARED / "data"
 
 os.environ.setdefault("NUMBA_THREADING_LAYER", "workqueue")
+# under pytest-xdist every worker is a process: the cores are shared out between the workers'
+# numba thread pools (on 2 cores, one thread each), so that -n 2 does not run 4 threads on 2 cores
+if "PYTEST_XDIST_WORKER" in os.environ:
+    _cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    _workers = int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "1"))
+    os.environ.setdefault("NUMBA_NUM_THREADS", str(max(1, _cores // _workers)))
+
+
+def pytest_collection_modifyitems(config, items):
+    """The solver runs of minutes (marker ``long(seconds)``) first, longest first, so that under -n 2
+    the workers do not end with two of them back to back on one worker; the rest keep their order."""
+    def cost(item):
+        mark = item.get_closest_marker("long")
+        return -float(mark.args[0]) if mark else 0.0
+    items.sort(key=cost)
 
 
 def have_openfoam() -> bool:

@@ -23,6 +23,9 @@ from tsunamicase_fem.mesh import rectangle
 from tsunamicase_fem.modal import modes, static
 from tsunamicase_fem.transient import run_transient
 
+# the module-scoped run is computed once: its tests go to one xdist worker (pyproject: --dist loadgroup)
+pytestmark = pytest.mark.xdist_group("fem_cantilever")
+
 STEEL = Material.isotropic(180e9, 0.3, 7850.0)
 L, B, T, P = 0.5, 0.05, 0.005, 1000.0
 

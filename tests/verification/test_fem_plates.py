@@ -15,7 +15,6 @@ stiffness D = E t^3 / 12(1 - nu^2) (the narrow-beam stiffness E t^3/12 gives a v
 lower; a plate of aspect 1.5 lies between the two, see docs/fem.md).
 """
 
-import time
 
 import numpy as np
 import pytest
@@ -58,18 +57,21 @@ def plate_b_freqs():
     return {n: distinct(modes(plate_b(n), 7)[0])[:4] for n in (13, 20, 38)}
 
 
+@pytest.mark.xdist_group("fem_plate_b")
 def test_plate_b_within_1_percent_of_leissa_on_the_finest_mesh(plate_b_freqs):
     err = plate_b_freqs[38] / leissa_hz() - 1
     # measured: +0.04, +0.14, -0.03, +0.35 %
     assert np.all(np.abs(err) < 0.01), err
 
 
+@pytest.mark.xdist_group("fem_plate_b")
 def test_plate_b_mesh_convergence_trend(plate_b_freqs):
     errs = [np.abs(plate_b_freqs[n] / leissa_hz() - 1) for n in (13, 20, 38)]
     assert np.all(errs[0] > errs[1]) and np.all(errs[1] > errs[2]), errs
     # measured at 7.5 / 4.7 / 2.5 cm, mode 4: 3.44 / 1.34 / 0.35 %
 
 
+@pytest.mark.xdist_group("fem_plate_b")
 def test_plate_b_within_2_percent_of_the_thesis_on_its_coarse_mesh(plate_b_freqs):
     err = plate_b_freqs[13] / THESIS_B - 1
     # measured: -0.17, -0.25, -1.52, -0.05 %
@@ -101,10 +103,7 @@ def test_plate_a_cantilever():
     assert abs(f[0.025][3] - f[0.05][3]) < abs(f[0.05][3] - f[0.075][3])
 
 
-def test_modal_analysis_of_plate_b_20x20_takes_under_2_s():
-    modes(plate_b(20), 6)                 # compile / load the kernels first
-    t0 = time.perf_counter()
+def test_modal_analysis_of_plate_b_20x20():
+    # its time (0.06-0.13 s) is measured by benchmarks/fem_throughput.py, not here
     f, _ = modes(plate_b(20), 6)
-    elapsed = time.perf_counter() - t0
-    assert elapsed < 2.0, elapsed         # measured about 0.06 s (assembly + eigsh)
     assert abs(f[0] / leissa_hz()[0] - 1) < 0.01

@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import shutil
 import threading
-import time
 from pathlib import Path
 
 import numpy as np
@@ -52,25 +51,25 @@ CI_SETS = ["resolution.dp=0.02", "solver.openfoam.cells_per_dp=0.6", "time.end=1
 def dambreak(tmp_path_factory):
     out = tmp_path_factory.mktemp("dambreak_of")
     loaded = load_case(CASES / "dambreak_wall_2d.yaml", CI_SETS)
-    t0 = time.perf_counter()
     outcome = run_case(loaded, out, only="openfoam", quiet=True, progress=False)
-    wall = time.perf_counter() - t0
     assert outcome.exit_code == 0, outcome.messages
     from tsunamicase.results import read_dataset
 
-    return read_dataset(out / "openfoam.nc"), wall, out
+    return read_dataset(out / "openfoam.nc"), out
 
 
-def test_dambreak_size_and_cost(dambreak):
-    ds, wall, _ = dambreak
+@pytest.mark.xdist_group("openfoam_dambreak")
+def test_dambreak_size(dambreak):
+    # its cost is measured by `tsunamicase bench --plugin openfoam`, not here (a timed test fails on a loaded machine)
+    ds, _ = dambreak
     assert ds.attrs["n_cells"] <= 3000
     assert ds.attrs["status"] == "completed"
     assert ds.attrs["n_steps"] > 100
-    assert wall < 120, f"the CI dam break took {wall:.0f} s"
 
 
+@pytest.mark.xdist_group("openfoam_dambreak")
 def test_dambreak_p1_impulse_vs_buchner(dambreak, data_dir):
-    ds, _, out = dambreak
+    ds, out = dambreak
     ref = C.read_reference(data_dir / BUCHNER_P1, scale_time=np.sqrt(H / G), scale_value=1000.0 * G * H)[0]
     st = C.Settings(cutoff_hz=20.0, threshold=0.1, impulse_window_s=0.5)
     _, rf, _ = C.lowpass(ref.t, ref.v, st.cutoff_hz)
@@ -84,9 +83,10 @@ def test_dambreak_p1_impulse_vs_buchner(dambreak, data_dir):
     assert abs(m["arrival_s"] - m_ref["arrival_s"]) < 0.1
 
 
+@pytest.mark.xdist_group("openfoam_dambreak")
 def test_dambreak_wall_force_matches_its_pressures(dambreak):
     """The forces object on the wall agrees with the sum of the panel pressures times their widths."""
-    ds, _, _ = dambreak
+    ds, _ = dambreak
     m = ds.probe_surface.values == "tank.xmax"
     panels = ds.pressure.values[:, m] @ ds.probe_tributary.values[m]
     force = ds.force.sel(surface="tank.xmax").values

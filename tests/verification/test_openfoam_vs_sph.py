@@ -26,7 +26,7 @@ from tsunamicase.caseio import load_case
 from tsunamicase.results import read_dataset
 from tsunamicase.runner import run_case
 
-pytestmark = [pytest.mark.openfoam, pytest.mark.slow,
+pytestmark = [pytest.mark.openfoam, pytest.mark.slow, pytest.mark.xdist_group("openfoam_vs_sph"), pytest.mark.long(100),
               pytest.mark.skipif(shutil.which("interFoam") is None,
                                  reason="interFoam not on PATH (apt-get install openfoam)")]
 

@@ -28,7 +28,6 @@ from __future__ import annotations
 
 import math
 import shutil
-import time
 from pathlib import Path
 
 import numpy as np
@@ -56,22 +55,22 @@ WINDOW = (1.5, 7.3)  # after the one-period ramp, before the far wall's reflecti
 @pytest.fixture(scope="module")
 def flume(tmp_path_factory):
     out = tmp_path_factory.mktemp("wave_flume")
-    t0 = time.perf_counter()
     outcome = run_case(load_case(FLUME), out, only="openfoam", quiet=True, progress=False)
-    wall = time.perf_counter() - t0
     assert outcome.exit_code == 0, outcome.messages
-    return read_dataset(out / "openfoam.nc"), wall, out
+    return read_dataset(out / "openfoam.nc"), out
 
 
-def test_flume_size_and_cost(flume):
-    ds, wall, out = flume
+@pytest.mark.xdist_group("openfoam_wave_flume")
+def test_flume_size(flume):
+    # its cost is measured by `tsunamicase bench --plugin openfoam`, not here (a timed test fails on a loaded machine)
+    ds, out = flume
     assert ds.attrs["n_cells"] == 1950 and ds.attrs["status"] == "completed"
-    assert wall < 60, f"the wave flume took {wall:.0f} s"
     assert read_foam_file(out / "openfoam_case" / "constant" / "waveProperties")["inlet"]["waveModel"] == "StokesII"
 
 
+@pytest.mark.xdist_group("openfoam_wave_flume")
 def test_flume_wave_height_period_and_phase(flume):
-    ds, _, out = flume
+    ds, out = flume
     spec = load_case(FLUME).spec.wave.regular_piston
     t = ds.time.values
     waves = zero_crossing_waves(t, ds.elevation.sel(gauge="G1").values, *WINDOW)
@@ -93,12 +92,10 @@ SOLITARY = ROOT / "tests" / "data" / "openfoam" / "solitary_flume.yaml"
 
 
 def test_solitary_crest_celerity_and_timing(tmp_path):
-    t0 = time.perf_counter()
     outcome = run_case(load_case(SOLITARY), tmp_path, only="openfoam", quiet=True, progress=False)
-    wall = time.perf_counter() - t0
     assert outcome.exit_code == 0, outcome.messages
     ds = read_dataset(tmp_path / "openfoam.nc")
-    assert ds.attrs["n_cells"] == 2200 and ds.attrs["inlet_wave_model"] == "goringInlet" and wall < 60
+    assert ds.attrs["n_cells"] == 2200 and ds.attrs["inlet_wave_model"] == "goringInlet"
     w = load_case(SOLITARY).spec.wave.solitary_piston
     c = math.sqrt(9.81 * (w.depth + w.height))
     k = math.sqrt(3 * w.height / (4 * w.depth ** 3))
@@ -118,12 +115,10 @@ def test_solitary_crest_celerity_and_timing(tmp_path):
 
 def test_recurve_smoke_with_the_inlet_wave(tmp_path):
     sets = ["resolution.dp=0.5", "time.end=3.0"]
-    t0 = time.perf_counter()
     outcome = run_case(load_case(RECURVE, sets), tmp_path, only="openfoam", quiet=True, progress=False)
-    wall = time.perf_counter() - t0
     assert outcome.exit_code == 0, outcome.messages
     ds = read_dataset(tmp_path / "openfoam.nc")
-    assert ds.attrs["status"] == "completed" and wall < 60
+    assert ds.attrs["status"] == "completed"
     e = read_foam_file(tmp_path / "openfoam_case" / "constant" / "waveProperties")["inlet"]
     assert e["waveModel"] == "streamFunction" and 4.3 < e["waveHeight"] < 4.5
     assert np.isfinite(ds.pressure.values).all() and np.isfinite(ds.elevation.values).all()

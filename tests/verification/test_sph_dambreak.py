@@ -35,6 +35,7 @@ def fronts(tmp_path_factory):
     return out
 
 
+@pytest.mark.xdist_group("sph_dambreak_fronts")
 def test_front_converges_to_inviscid_reference(fronts, data_dir):
     ref = np.loadtxt(data_dir / "koshizuka_oka_1996_surge_front/pysph_koshizuka_oka_MPS_numerical.csv",
                      delimiter=",", skiprows=1)
@@ -45,6 +46,7 @@ def test_front_converges_to_inviscid_reference(fronts, data_dir):
     assert e_ci < 0.6 * e_coarse
 
 
+@pytest.mark.xdist_group("sph_dambreak_fronts")
 def test_front_against_martin_moyce_experiment(fronts, data_dir):
     ref = np.loadtxt(data_dir / "martin_moyce_1952_surge_front/pysph_martin_moyce_n2_a2.25in.csv",
                      delimiter=",", skiprows=1)
@@ -55,6 +57,7 @@ def test_front_against_martin_moyce_experiment(fronts, data_dir):
     assert e.max() <= 0.15
 
 
+@pytest.mark.xdist_group("sph_dambreak_fronts")
 def test_front_run_is_physical(fronts):
     ds = fronts["0.01"]
     assert int(ds.n_outside.max()) == 0
@@ -69,6 +72,7 @@ def hydrostatic(tmp_path_factory):
     return ds
 
 
+@pytest.mark.long(360)
 def test_hydrostatic_pressure_and_rest(hydrostatic):
     assert float(hydrostatic.time[-1]) >= 10.0
     assert_at_rest(hydrostatic)
@@ -115,6 +119,8 @@ def wall(tmp_path_factory):
     return ds
 
 
+@pytest.mark.long(140)
+@pytest.mark.xdist_group("sph_dambreak_wall")
 def test_wall_impact_is_stable(wall):
     # the run-up jet may splash over the open roof (n_outside), but nothing passes through a wall
     assert int(wall.n_through_walls.max()) == 0
@@ -130,6 +136,8 @@ def test_wall_impact_is_stable(wall):
     assert np.all(np.isfinite(wall.pressure.values))
 
 
+@pytest.mark.long(140)
+@pytest.mark.xdist_group("sph_dambreak_wall")
 def test_wall_pressure_against_buchner(wall, data_dir):
     H = 0.6
     ref = np.loadtxt(data_dir / "buchner_2002_dambreak_wall_pressure/trixiparticles_exp_pressure_sensor_P1.csv",

@@ -26,6 +26,9 @@ from tsunamicase.compare import first_sample_above
 LATE_MAX = 0.09  # s
 EARLY_MAX = 0.02  # s
 
+# the module-scoped run is computed once: its tests go to one xdist worker (pyproject: --dist loadgroup)
+pytestmark = [pytest.mark.xdist_group("sph_kleefsman"), pytest.mark.long(260)]
+
 
 @pytest.fixture(scope="module")
 def run(tmp_path_factory):

@@ -67,6 +67,7 @@ def lab_runup(data_dir, hd: float, half_width: float) -> float:
 RUNUP_OUT_OF_TOLERANCE = {0.3: "breaking run-up R/d +16 % at d/dp = 20 (limit 15 %): docs/validation.md"}
 
 
+@pytest.mark.long(1030)
 @pytest.mark.parametrize("hd", sorted(RUNS))
 def test_runup_against_synolakis(hd, data_dir, tmp_path):
     sets, half_width = RUNS[hd]

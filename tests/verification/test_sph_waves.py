@@ -63,7 +63,8 @@ SOLITARY_RUNS = {0.3: (), 0.1: ("wave.solitary_piston.height=0.04", "time.end=4.
 
 # one test per H/h0 holding all its checks: under pytest-xdist each test may land on another worker,
 # and a run shared by several tests would be made once per worker
-@pytest.mark.parametrize("ratio", [0.3, 0.1])
+@pytest.mark.parametrize("ratio", [pytest.param(0.3, marks=pytest.mark.long(350)),
+                                   pytest.param(0.1, marks=pytest.mark.long(400))])
 def test_solitary_wave(ratio, tmp_path):
     code, ds = run_cached("solitary_flat_2d.yaml", SOLITARY_RUNS[ratio], str(tmp_path))
     assert code == 0
@@ -93,6 +94,7 @@ def regular_window(x_gauge, x0, x_wall, period, ramp, group_speed):
     return start, end
 
 
+@pytest.mark.long(1000)
 def test_regular_wave_height_after_ramp(tmp_path):
     w = REGULAR
     sets = (f"wave={{regular_piston: {{height: {w['height']}, period: {w['period']}, depth: {H0}, x0: 0.1, "
