@@ -4,8 +4,9 @@ Solitary wave (cases/solitary_flat_2d.yaml, h0 = 0.4 m, h0/dp = 20, h = 1.2 sqrt
 case header says why this smoothing length): the crest height at three
 gauges 1, 2 and 3 m from the paddle against the target H, the celerity against sqrt(g (h0 + H)),
 and the time series over the crest against H sech^2(k c (t - t_c)), k = sqrt(3 H / (4 h0^3)).
-Regular waves (the same flume, Biesel piston transfer): the mean zero-up-crossing height after the
-ramp and before the end wall's reflection returns, against the target. Tolerances are the
+Regular waves (the same depth and dp in a 5 m tank, Biesel piston transfer, a one-period ramp): the
+mean zero-up-crossing height 0.6 m from the paddle after the ramp and before the end wall's
+reflection returns, against the target. Tolerances are the
 issue's (5 % height, 3 % celerity, 10 % profile; 10 % regular height); the measured values are
 written beside each (docs/validation.md has the tables).
 """
@@ -83,7 +84,9 @@ def test_solitary_wave(ratio, tmp_path):
     assert float(ds.density_deviation_max.max()) < 0.03
 
 
-REGULAR = dict(height=0.06, period=1.2, ramp=2.0)  # kh = 1.30 at h0 = 0.4 m, H/L = 0.031
+REGULAR = dict(height=0.06, period=1.2, ramp=1.0)  # kh = 1.30 at h0 = 0.4 m, H/L = 0.031
+X_WALL = 5.0  # the tank's end wall [m]
+X_GAUGE = 0.7  # 0.6 m from the paddle: the first evanescent mode (k1 = 6.7 /m) has decayed to 2 % there
 
 
 def regular_window(x_gauge, x0, x_wall, period, ramp, group_speed):
@@ -94,21 +97,22 @@ def regular_window(x_gauge, x0, x_wall, period, ramp, group_speed):
     return start, end
 
 
-@pytest.mark.long(1000)
+@pytest.mark.long(700)
 def test_regular_wave_height_after_ramp(tmp_path):
     w = REGULAR
     sets = (f"wave={{regular_piston: {{height: {w['height']}, period: {w['period']}, depth: {H0}, x0: 0.1, "
-            f"ramp: {w['ramp']}, stroke_limit: 0.8}}}}", "time.end=9.0")
+            f"ramp: {w['ramp']}, stroke_limit: 0.8}}}}", "time.end=7.5", f"domain.tank.max=[{X_WALL}, 0.8]",
+            f"requests.elevation=[{{name: G06, x: {X_GAUGE}}}]")
     code, ds = run_cached("solitary_flat_2d.yaml", sets, str(tmp_path))
     assert code == 0
     k = dispersion_k(w["period"], H0)
     c = 2 * np.pi / w["period"] / k
     cg = 0.5 * c * (1 + 2 * k * H0 / np.sinh(2 * k * H0))
-    x = float(ds.gauge_position.sel(gauge="G1").values[0])
-    a, b = regular_window(x, 0.1, 6.0, w["period"], w["ramp"], cg)
+    a, b = regular_window(X_GAUGE, 0.1, X_WALL, w["period"], w["ramp"], cg)  # 2.94-8.21 s, the run ends at 7.5 s
     t = ds.time.values
-    heights = np.array([wave["height"] for wave in zero_crossing_waves(t, ds.elevation.sel(gauge="G1").values, a, b)])
+    heights = np.array([wave["height"] for wave in zero_crossing_waves(t, ds.elevation.sel(gauge="G06").values, a, b)])
     assert len(heights) >= 3
-    # measured 1 m from the paddle (h0/dp = 20, coef_h 1.2, mDBC): 0.0589/0.0591/0.0576 m, mean -2.4 %
+    # measured (h0/dp = 20, coef_h 1.2, mDBC): 59.0/58.5/62.3 mm, mean -0.1 % (317 s single-threaded); the
+    # former test, a 6 m tank, a two-period ramp and 9 s, read 59.6/59.7/60.2 mm here (-0.3 %) in 470 s
     # (with coef_h 1.0 the same run gave -15 %, and -16 % at h0/dp = 40: too few neighbours damp the wave)
     assert abs(heights.mean() / w["height"] - 1.0) <= 0.10, heights
