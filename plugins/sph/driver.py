@@ -65,7 +65,9 @@ class SPHRun:
 
             self.motion = make_motion(scene.wave, scene)
             paddle_x0 = scene.wave.spec.x0
-        parts = generate(scene, self.h, layers, paddle=paddle_x0, hydrostatic_c0=self.c0)
+        # mDBC takes the water to dp/2 of the bed line: start it there (generation.fit_columns_to_bed)
+        parts = generate(scene, self.h, layers, paddle=paddle_x0, hydrostatic_c0=self.c0,
+                         fit_bed=o.boundary == "mdbc")
         self.info = parts.info
         lo = scene.tank_lo - layers * dp
         hi = scene.tank_hi + layers * dp

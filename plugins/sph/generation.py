@@ -13,7 +13,10 @@ a thin swash stops on its treads (run-up on 1:19.85 came out at 0.37 of Synolaki
 measurement). The bed's boundary particles are therefore laid in ``layers`` rows
 parallel to each segment of the bed line, (k + 1/2) dp under it (:func:`bed_layers`),
 and water sites closer than dp/2 to the line are left empty, as the first water layer
-of a flat floor lies dp/2 above it.
+of a flat floor lies dp/2 above it. Over a slope the first lattice site left is then dp/2 to
+3 dp/2 above the line. A DBC wall holds the water there; mDBC's takes it to dp/2 of its
+surface, and the still water sinks into the gap. For mDBC the water columns over the bed are
+therefore lowered onto it (:func:`fit_columns_to_bed`).
 
 Initial fluid density is hydrostatic (inverse Tait from the depth below the local water
 surface), so the still water starts in equilibrium; boundary particles get the density
@@ -85,8 +88,9 @@ def lattice_walls(scene, axes) -> tuple[np.ndarray, np.ndarray]:
 
 
 def generate(scene, h: float, layers: int, paddle: float | None = None, hydrostatic_c0: float | None = None,
-             gamma: float = 7.0) -> Particles:
-    """All particles of the scene. ``paddle``: x of a piston's face at t = 0 (water only in front)."""
+             gamma: float = 7.0, fit_bed: bool = False) -> Particles:
+    """All particles of the scene. ``paddle``: x of a piston's face at t = 0 (water only in front).
+    ``fit_bed``: lower the water columns over a bathymetry onto it (:func:`fit_columns_to_bed`)."""
     dp, dim = scene.dp, scene.dim
     lo, hi = scene.tank_lo, scene.tank_hi
     glo, n, axes = lattice_box(scene, layers, None)
@@ -109,10 +113,12 @@ def generate(scene, h: float, layers: int, paddle: float | None = None, hydrosta
         behind_paddle = pts[:, 0] < paddle
     fixed_solid = outside | below_bed | in_struct
     open_ = ~(fixed_solid | behind_paddle)
+    near_bed = np.zeros(len(pts), bool)
     if scene.bed is not None:
         # the bed's boundary layers follow its polyline (bed_layers, module doc): no water site
         # closer than dp/2 to the bed line
-        open_ &= bed_distance(scene, pts) >= 0.5 * dp * (1.0 - 1e-9)
+        near_bed = bed_distance(scene, pts) < 0.5 * dp * (1.0 - 1e-9)
+        open_ &= ~near_bed
 
     # fixed boundary: solid sites within `layers` lattice steps of a site the water could reach
     # (the region behind the paddle counts: the paddle slides over that floor and those walls)
@@ -153,6 +159,12 @@ def generate(scene, h: float, layers: int, paddle: float | None = None, hydrosta
         wet |= m
         surf[m] = np.maximum(surf[m], level)
     fluid = wet & open_
+    extra = np.zeros((0, dim))
+    if fit_bed and scene.bed is not None:
+        drop, extra = fit_columns_to_bed(scene, pts, fluid, open_, (below_bed | near_bed) & ~in_struct & ~outside,
+                                         surf, shape)
+        pts = pts.copy()
+        pts[:, -1] -= drop
 
     keep = fluid | bnd
     out_pos = pts[keep]
@@ -168,6 +180,16 @@ def generate(scene, h: float, layers: int, paddle: float | None = None, hydrosta
         depth = np.where(kind == FLUID, depth_f, depth_b)
         rho = scene.rho0 * (1.0 + scene.rho0 * scene.g * depth / B) ** (1.0 / gamma)
     gh = np.where(fluid[keep][:, None], 0.0, ghost[keep])
+    if len(extra):
+        e_rho = np.full(len(extra), scene.rho0)
+        if hydrostatic_c0 is not None:
+            depth = np.clip(_water_surface(scene, extra[:, 0]) - extra[:, -1], 0.0, None)
+            e_rho = scene.rho0 * (1.0 + scene.rho0 * scene.g * depth / B) ** (1.0 / gamma)
+        out_pos = np.concatenate([out_pos, extra])
+        kind = np.concatenate([kind, np.full(len(extra), FLUID, np.int8)])
+        tags = np.concatenate([tags, np.full(len(extra), TAG_FLUID, np.int8)])
+        rho = np.concatenate([rho, e_rho])
+        gh = np.concatenate([gh, np.zeros_like(extra)])
     n_bnd = int(bnd.sum())
     if scene.bed is not None:
         bp, bg = bed_layers(scene, layers, axes)
@@ -189,9 +211,61 @@ def generate(scene, h: float, layers: int, paddle: float | None = None, hydrosta
         n_bnd += len(bp)
     mass = np.full(len(out_pos), scene.rho0 * dp ** dim)
     wall_lo, wall_hi = lattice_walls(scene, axes)
-    info = {"n_fluid": int(fluid.sum()), "n_boundary": n_bnd, "layers": layers, "wall_lo": wall_lo,
+    info = {"n_fluid": int(fluid.sum()) + len(extra), "n_boundary": n_bnd, "layers": layers, "wall_lo": wall_lo,
             "wall_hi": wall_hi}
     return Particles(out_pos, kind, rho, mass, tags, gh, info)
+
+
+def fit_columns_to_bed(scene, pts, fluid, open_, under_bed, surf, shape) -> tuple[np.ndarray, np.ndarray]:
+    """Lower each lattice column of water that stands on the bed line so that its lowest particle
+    lies dp/2 from the line, and give it one particle more on top where that brings the column's
+    count nearer to its depth over dp. ``under_bed``: the sites left solid or empty for the bed.
+    Returns the downward shift per site (0 elsewhere) and the added particles' positions.
+
+    Over a slope the first lattice site at dp/2 or more from the line is dp/2 to 3 dp/2 above it,
+    dp on average, against the dp/2 of a flat floor on the lattice. A wall that takes the fluid to
+    dp/2 of its surface (mDBC) lets the water into that space: measured on the run-up flume at
+    dp = 0.015 m, the still water fell by 2-4.6 mm over the beach in the first 1.5 s, and the
+    set-down it sent along the flume took 5 mm off a 12 mm solitary wave 0.6 m from the paddle.
+    Each column keeps a whole number of particles: its count is within half a particle of
+    (surface - bed) / dp, where the lattice's was 0 to 1 particle under it."""
+    dp = scene.dp
+    F = fluid.reshape(shape)
+    nz = shape[-1]
+    z = pts[:, -1].reshape(shape)
+    k = np.arange(nz)
+    has = F.any(axis=-1)
+    k0 = np.argmax(F, axis=-1)
+    # the water's contiguous run from its lowest site up
+    run = np.logical_and.accumulate(F | (k < k0[..., None]), axis=-1) & (k >= k0[..., None])
+    k1 = k0 + run.sum(axis=-1) - 1
+    below = np.clip(k0 - 1, 0, nz - 1)
+    on_bed = has & (k0 > 0) & np.take_along_axis(under_bed.reshape(shape), below[..., None], -1)[..., 0]
+    flat = pts.reshape(shape + (pts.shape[1],))
+    bottom = np.take_along_axis(flat, k0[..., None, None], axis=-2)[..., 0, :][on_bed]
+    # the lowest height in [z0 - dp, z0] at dp/2 or more from the bed line (bisection)
+    lo_z, hi_z = bottom[:, -1] - dp, bottom[:, -1].copy()
+    probe = bottom.copy()
+    for _ in range(40):
+        mid = 0.5 * (lo_z + hi_z)
+        probe[:, -1] = mid
+        ok = bed_distance(scene, probe) >= 0.5 * dp * (1.0 - 1e-9)
+        hi_z = np.where(ok, mid, hi_z)
+        lo_z = np.where(ok, lo_z, mid)
+    s_col = np.zeros(shape[:-1])
+    s_col[on_bed] = np.where(bottom[:, -1] - hi_z > 1e-6 * dp, bottom[:, -1] - hi_z, 0.0)  # on the lattice: 0
+    drop = np.where(run, s_col[..., None], 0.0)
+    # one more particle on top where the column's count falls more than half a particle short
+    top = np.take_along_axis(flat, k1[..., None, None], axis=-2)[..., 0, :]
+    col_surf = np.take_along_axis(surf.reshape(shape), k1[..., None], -1)[..., 0]
+    bed_z = scene.bed_z(top[..., 0].ravel()).reshape(shape[:-1])
+    count = run.sum(axis=-1)
+    above = np.clip(k1 + 1, 0, nz - 1)
+    free_above = (k1 + 1 < nz) & np.take_along_axis(open_.reshape(shape) & ~F, above[..., None], -1)[..., 0]
+    add = on_bed & (s_col > 0) & free_above & ((col_surf - bed_z) / dp - count > 0.5)
+    extra = top[add].copy()
+    extra[:, -1] += dp - s_col[add]
+    return drop.ravel(), extra
 
 
 def bed_polyline(scene) -> np.ndarray:

@@ -78,3 +78,42 @@ def test_tank_walls_where_the_lattice_puts_them(length, wall):
     assert p.pos[fluid, 0].max() == pytest.approx(wall - 0.01, abs=1e-12)
     beyond = p.pos[(p.kind == BOUNDARY) & (p.pos[:, 0] > wall - 1e-9), 0]
     assert beyond.min() == pytest.approx(wall + 0.01, abs=1e-12)
+
+
+def _columns(scene, pos):
+    """Per lattice column of water: x, particle count, lowest particle's height."""
+    xs, ix = np.unique(np.round(pos[:, 0], 9), return_inverse=True)
+    zmin = np.full(len(xs), np.inf)
+    np.minimum.at(zmin, ix, pos[:, -1])
+    return xs, np.bincount(ix), zmin
+
+
+def test_fit_bed_stands_the_water_on_the_slope():
+    # the lattice leaves the slope's water dp/2 to 3 dp/2 above the bed line (half a particle short
+    # per column on average); fit_bed (mDBC's generation) lowers each column to dp/2 from the line
+    # and keeps its count within half a particle of (level - bed) / dp
+    scene, layers, lattice = _particles("runup_synolakis_2d.yaml", ["resolution.dp=0.03"])
+    dp, h = scene.dp, 1.2 * np.sqrt(2) * scene.dp
+    fitted = generate(scene, h, layers, paddle=scene.wave.spec.x0, hydrostatic_c0=10.0, fit_bed=True)
+    level = scene.still_water[0][0]
+    out = {}
+    for name, p in (("lattice", lattice), ("fitted", fitted)):
+        fluid = p.pos[p.kind == FLUID]
+        xs, count, zmin = _columns(scene, fluid)
+        bed = scene.bed_z(xs)
+        slope = bed > 1e-9
+        gap = bed_distance(scene, np.stack([xs, zmin], axis=1)) / dp
+        out[name] = (count - (level - bed) / dp, gap, slope)
+        assert bed_distance(scene, fluid).min() >= 0.5 * dp * (1 - 1e-9)
+        dfb, _ = cKDTree(p.pos[p.kind == BOUNDARY]).query(fluid)
+        assert dfb.min() >= dp * (1 - 1e-9)
+        assert p.info["n_fluid"] == len(fluid)
+    err, gap, slope = out["lattice"]
+    assert gap[slope].max() > 1.4 and err[slope].mean() == pytest.approx(-0.5, abs=0.05)  # measured -0.500
+    err, gap, slope = out["fitted"]
+    assert np.allclose(gap[slope], 0.5, atol=1e-6)
+    assert np.all(np.abs(err[slope]) <= 0.5 + 1e-6) and abs(err[slope].mean()) < 0.05  # measured -0.002
+    # the water over the flat part of the bed is the lattice's, to the bit
+    flat_l = lattice.pos[(lattice.kind == FLUID) & (lattice.pos[:, 0] < -scene.dp - 5.955)]
+    flat_f = fitted.pos[(fitted.kind == FLUID) & (fitted.pos[:, 0] < -scene.dp - 5.955)]
+    assert np.array_equal(flat_l, flat_f)
