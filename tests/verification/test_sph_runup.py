@@ -55,7 +55,8 @@ def lab_runup(data_dir, hd: float, half_width: float) -> float:
 # single-threaded): R/d = 0.632 (+16.4 %) with DBC and alpha = 0.01, the case's formulation; 0.243
 # (-55 %) with alpha = 0.1 (the study's value); 0.670 (+23 %) with laminar + SPS and no alpha; 0.419
 # (-23 %) with mDBC before its water columns were fitted to the bed, 0.388 (-28.5 %) after. The
-# swash's stopping point is set by the numerical friction of a tongue one particle thick, not by the wave (it reaches the toe at 0.0901 m against 0.09 m): no setting here
+# swash's stopping point is set by the numerical friction of a tongue one particle thick, not by the
+# wave (it reaches the toe at 0.0901 m against 0.09 m): no setting here
 # is within the issue's 15 % except by tuning alpha to the measurement. Before the piston's motion
 # counted in the floor particles' continuity (rates.py), R/d was 0.602 (+10.9 %): the floor at
 # the paddle's foot fell to rho0 and let the stroke's water down into it (docs/validation.md).
