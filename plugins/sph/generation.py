@@ -232,7 +232,6 @@ def fit_columns_to_bed(scene, pts, fluid, open_, under_bed, surf, shape) -> tupl
     dp = scene.dp
     F = fluid.reshape(shape)
     nz = shape[-1]
-    z = pts[:, -1].reshape(shape)
     k = np.arange(nz)
     has = F.any(axis=-1)
     k0 = np.argmax(F, axis=-1)
