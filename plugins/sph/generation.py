@@ -180,17 +180,9 @@ def generate(scene, h: float, layers: int, paddle: float | None = None, hydrosta
         depth = np.where(kind == FLUID, depth_f, depth_b)
         rho = scene.rho0 * (1.0 + scene.rho0 * scene.g * depth / B) ** (1.0 / gamma)
     gh = np.where(fluid[keep][:, None], 0.0, ghost[keep])
-    if len(extra):
-        e_rho = np.full(len(extra), scene.rho0)
-        if hydrostatic_c0 is not None:
-            depth = np.clip(_water_surface(scene, extra[:, 0]) - extra[:, -1], 0.0, None)
-            e_rho = scene.rho0 * (1.0 + scene.rho0 * scene.g * depth / B) ** (1.0 / gamma)
-        out_pos = np.concatenate([out_pos, extra])
-        kind = np.concatenate([kind, np.full(len(extra), FLUID, np.int8)])
-        tags = np.concatenate([tags, np.full(len(extra), TAG_FLUID, np.int8)])
-        rho = np.concatenate([rho, e_rho])
-        gh = np.concatenate([gh, np.zeros_like(extra)])
     n_bnd = int(bnd.sum())
+    # particles off the lattice: water added on top of the fitted columns, the bed's aligned layers
+    more = [(extra, FLUID, TAG_FLUID, np.zeros_like(extra))]
     if scene.bed is not None:
         bp, bg = bed_layers(scene, layers, axes)
         if scene.structures:
@@ -199,16 +191,14 @@ def generate(scene, h: float, layers: int, paddle: float | None = None, hydrosta
                 if st.kind is not None:
                     inside |= st.contains(bp)  # inside a structure on the bed: the structure's own sites
             bp, bg = bp[~inside], bg[~inside]
-        b_rho = np.full(len(bp), scene.rho0)
-        if hydrostatic_c0 is not None:
-            depth = np.clip(_water_surface(scene, bp[:, 0]) - bp[:, -1], 0.0, None)
-            b_rho = scene.rho0 * (1.0 + scene.rho0 * scene.g * depth / B) ** (1.0 / gamma)
-        out_pos = np.concatenate([out_pos, bp])
-        kind = np.concatenate([kind, np.full(len(bp), BOUNDARY, np.int8)])
-        tags = np.concatenate([tags, np.full(len(bp), TAG_TANK, np.int8)])
-        rho = np.concatenate([rho, b_rho])
-        gh = np.concatenate([gh, bg])
+        more.append((bp, BOUNDARY, TAG_TANK, bg))
         n_bnd += len(bp)
+    for p_more, k_more, t_more, g_more in more:
+        out_pos = np.concatenate([out_pos, p_more])
+        kind = np.concatenate([kind, np.full(len(p_more), k_more, np.int8)])
+        tags = np.concatenate([tags, np.full(len(p_more), t_more, np.int8)])
+        rho = np.concatenate([rho, _hydrostatic_rho(scene, p_more, hydrostatic_c0, gamma)])
+        gh = np.concatenate([gh, g_more])
     mass = np.full(len(out_pos), scene.rho0 * dp ** dim)
     wall_lo, wall_hi = lattice_walls(scene, axes)
     info = {"n_fluid": int(fluid.sum()) + len(extra), "n_boundary": n_bnd, "layers": layers, "wall_lo": wall_lo,
@@ -322,6 +312,15 @@ def bed_distance(scene, pts: np.ndarray) -> np.ndarray:
         u = np.clip(((px - xa) * tx + (pz - za) * tz) / (tx * tx + tz * tz), 0.0, 1.0)
         best = np.minimum(best, np.hypot(px - xa - u * tx, pz - za - u * tz))
     return best
+
+
+def _hydrostatic_rho(scene, pts: np.ndarray, c0: float | None, gamma: float) -> np.ndarray:
+    """Density under the initial water surface over each point (inverse Tait; rho0 without c0)."""
+    if c0 is None:
+        return np.full(len(pts), scene.rho0)
+    B = c0 ** 2 * scene.rho0 / gamma
+    depth = np.clip(_water_surface(scene, pts[:, 0]) - pts[:, -1], 0.0, None)
+    return scene.rho0 * (1.0 + scene.rho0 * scene.g * depth / B) ** (1.0 / gamma)
 
 
 def _water_surface(scene, x: np.ndarray) -> np.ndarray:
