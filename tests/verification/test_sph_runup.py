@@ -93,3 +93,23 @@ def test_runup_against_synolakis(hd, data_dir, tmp_path):
         assert not within, f"R/d {R / D:.3f} is now within 15 % of {ref:.3f}: drop RUNUP_OUT_OF_TOLERANCE"
         pytest.xfail(f"{RUNUP_OUT_OF_TOLERANCE[hd]} (R/d {R / D:.3f} against {ref:.3f})")
     assert within, (R / D, ref)
+
+
+@pytest.mark.long(60)
+def test_mdbc_still_water_over_the_beach_stays_level(tmp_path):
+    # mDBC takes the water to dp/2 of the bed line; generation stands the water columns there
+    # (generation.fit_columns_to_bed). Without it the still water sank into the lattice's gap over the
+    # slope and the set-down ran along the flume. The test's flume at dp = 0.03 m, no wave, 2 s; the
+    # level 2 m before the toe, measured: -0.56 to +1.43 mm fitted, down to -4.9 mm with the lattice's
+    # columns (DBC on the lattice: -0.9 to +0.4 mm). The gauges on the slope itself read each
+    # column's half-particle rounding (up to +-9.6 mm at dp 0.03), so the flat part is the measure.
+    sets = flume(0.012, 4.0, 0.03, 2.0, 3.0)[:-1] + ("wave=null", "solver.sph.boundary=mdbc",
+                                                     "requests.elevation=[{name: G_flat, x: -8.0}]")
+    code, ds = run_cached("runup_synolakis_2d.yaml", sets, str(tmp_path))
+    assert code == 0
+    eta = ds.elevation.sel(gauge="G_flat").values
+    assert np.all(np.isfinite(eta))
+    assert np.abs(eta).max() <= 0.002, np.abs(eta).max()
+    assert int(ds.n_outside.max()) == 0 and int(ds.n_through_walls.max()) == 0
+    assert float(ds.mass[-1]) == float(ds.mass[0])
+    assert float(ds.density_deviation_max.max()) < 0.02  # measured 1.05 %
