@@ -172,13 +172,11 @@ def generate(scene, h: float, layers: int, paddle: float | None = None, hydrosta
     tags = np.where(fluid[keep], TAG_FLUID, tag[keep]).astype(np.int8)
     rho = np.full(len(out_pos), scene.rho0)
     if hydrostatic_c0 is not None:
-        B = hydrostatic_c0 ** 2 * scene.rho0 / gamma
         depth_f = np.clip(surf[keep] - out_pos[:, -1], 0.0, None)
         # boundary particles: the water column above them (the highest surface over the same column)
         col_surface = _column_surface(pts, fluid, surf, dim, shape)
         depth_b = np.clip(col_surface[keep] - out_pos[:, -1], 0.0, None)
-        depth = np.where(kind == FLUID, depth_f, depth_b)
-        rho = scene.rho0 * (1.0 + scene.rho0 * scene.g * depth / B) ** (1.0 / gamma)
+        rho = _rho_at_depth(scene, np.where(kind == FLUID, depth_f, depth_b), hydrostatic_c0, gamma)
     gh = np.where(fluid[keep][:, None], 0.0, ghost[keep])
     n_bnd = int(bnd.sum())
     # particles off the lattice: water added on top of the fitted columns, the bed's aligned layers
@@ -227,7 +225,8 @@ def fit_columns_to_bed(scene, pts, fluid, open_, under_bed, surf, shape) -> tupl
     k0 = np.argmax(F, axis=-1)
     # the water's contiguous run from its lowest site up
     run = np.logical_and.accumulate(F | (k < k0[..., None]), axis=-1) & (k >= k0[..., None])
-    k1 = k0 + run.sum(axis=-1) - 1
+    count = run.sum(axis=-1)
+    k1 = k0 + count - 1
     below = np.clip(k0 - 1, 0, nz - 1)
     on_bed = has & (k0 > 0) & np.take_along_axis(under_bed.reshape(shape), below[..., None], -1)[..., 0]
     flat = pts.reshape(shape + (pts.shape[1],))
@@ -248,7 +247,6 @@ def fit_columns_to_bed(scene, pts, fluid, open_, under_bed, surf, shape) -> tupl
     top = np.take_along_axis(flat, k1[..., None, None], axis=-2)[..., 0, :]
     col_surf = np.take_along_axis(surf.reshape(shape), k1[..., None], -1)[..., 0]
     bed_z = scene.bed_z(top[..., 0].ravel()).reshape(shape[:-1])
-    count = run.sum(axis=-1)
     above = np.clip(k1 + 1, 0, nz - 1)
     free_above = (k1 + 1 < nz) & np.take_along_axis(open_.reshape(shape) & ~F, above[..., None], -1)[..., 0]
     add = on_bed & (s_col > 0) & free_above & ((col_surf - bed_z) / dp - count > 0.5)
@@ -318,8 +316,12 @@ def _hydrostatic_rho(scene, pts: np.ndarray, c0: float | None, gamma: float) -> 
     """Density under the initial water surface over each point (inverse Tait; rho0 without c0)."""
     if c0 is None:
         return np.full(len(pts), scene.rho0)
+    return _rho_at_depth(scene, np.clip(_water_surface(scene, pts[:, 0]) - pts[:, -1], 0.0, None), c0, gamma)
+
+
+def _rho_at_depth(scene, depth: np.ndarray, c0: float, gamma: float) -> np.ndarray:
+    """Tait density at ``depth`` [m] under still water, B = c0^2 rho0 / gamma."""
     B = c0 ** 2 * scene.rho0 / gamma
-    depth = np.clip(_water_surface(scene, pts[:, 0]) - pts[:, -1], 0.0, None)
     return scene.rho0 * (1.0 + scene.rho0 * scene.g * depth / B) ** (1.0 / gamma)
 
 
