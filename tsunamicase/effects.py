@@ -24,6 +24,7 @@ _LIST = [
     Effect("flow.viscosity.artificial", "Monaghan artificial viscosity", ("flow.free_surface",)),
     Effect("flow.viscosity.laminar_sps", "laminar viscosity with SPS turbulence", ("flow.free_surface",)),
     Effect("flow.density_diffusion", "delta-SPH density diffusion", ("flow.free_surface",)),
+    Effect("flow.wall_function", "the walls' shear from the smooth-wall law of the wall", ("flow.free_surface",)),
     Effect("probe.pressure", "pressure at named points and on face panels", ("flow.free_surface",)),
     Effect("probe.elevation", "free-surface elevation at gauges", ("flow.free_surface",)),
     Effect("probe.velocity", "velocity at probes", ("flow.free_surface",)),
@@ -40,7 +41,8 @@ _LIST = [
 
 EFFECTS: dict[str, Effect] = {e.name: e for e in _LIST}
 
-FLUID_OPTION_EFFECTS = ("flow.viscosity.artificial", "flow.viscosity.laminar_sps", "flow.density_diffusion")
+FLUID_OPTION_EFFECTS = ("flow.viscosity.artificial", "flow.viscosity.laminar_sps", "flow.density_diffusion",
+                        "flow.wall_function")
 
 
 def closure(names) -> list[str]:

@@ -75,6 +75,8 @@ def requested(spec) -> list[tuple[str, str]]:
             out.append(("flow.viscosity.artificial", f"solver.sph.viscosity.artificial = {sph.viscosity.artificial}"))
         if sph.viscosity.laminar_sps:
             out.append(("flow.viscosity.laminar_sps", "solver.sph.viscosity.laminar_sps = true"))
+        if sph.wall_function:
+            out.append(("flow.wall_function", "solver.sph.wall_function = true"))
         d = sph.diffusion()
         if d is not None:
             out.append(("flow.density_diffusion", f"solver.sph.density_diffusion = {d.kind} (delta {d.delta})"))

@@ -240,6 +240,8 @@ class Requests(Strict):
 class Viscosity(Strict):
     artificial: float | None = Field(0.01, ge=0, description="Monaghan artificial viscosity alpha [1]; null: off")
     laminar_sps: bool = Field(False, description="laminar + SPS turbulence (uses fluid.kinematic_viscosity)")
+    boundary_factor: float = Field(1.0, ge=0, description="factor on the viscous terms between fluid and boundary "
+                                   "particles (DualSPHysics' ViscoBoundFactor); 0: the walls exert no shear [1]")
 
 
 class DensityDiffusion(Strict):
@@ -272,6 +274,16 @@ class SPHOptions(Strict):
     probe_wet_threshold: float = Field(0.5, gt=0, le=1, description="kernel sum below which a probe reads dry "
                                        "(DualSPHysics' KClimit) [1]")
     dt_floor: PositiveFloat = Field(1e-4, description="stop as diverged when dt < dt_floor * starting dt [1]")
+    wall_function: bool = Field(False, description="the walls' shear from the smooth-wall law of the wall (Spalding "
+                                "1961) at mDBC's ghost nodes, in place of the viscous terms between fluid and "
+                                "boundary particles (needs boundary: mdbc)")
+
+    @model_validator(mode="after")
+    def _wall_function_needs_mdbc(self):
+        if self.wall_function and self.boundary != "mdbc":
+            raise ValueError("wall_function: needs boundary: mdbc (the shear is applied at its ghost nodes), "
+                             f"got boundary: {self.boundary}")
+        return self
 
     def diffusion(self) -> DensityDiffusion | None:
         d = self.density_diffusion

@@ -20,6 +20,12 @@ clamp the particle's pressure at 0 (density >= rho0), as DBC's wall does not pul
 Ghost offsets come from the generation lattice (``generation.ghost_offsets``): the nearest open
 lattice site of each solid site gives the normal, the wall surface lies half a site
 beyond the last solid one, and the ghost is the particle mirrored across it.
+
+``wall_function=True`` adds the walls' shear by the smooth-wall law of the wall
+(``kernels/wall_shear.py``) at the ghost nodes of the first boundary layer (the particles dp/2
+under the wall surface; their ghosts lie dp/2 above it), from the Shepard fluid velocity there.
+The rates' viscous terms between fluid and boundary particles are then left out by the caller
+(``visc_bound=0``), so the wall's shear is counted once.
 """
 
 from __future__ import annotations
@@ -32,9 +38,11 @@ from .integrator import ForceEvaluator
 from .kernels.eos import make_tait
 from .kernels.ghost import make_ghost_density
 from .kernels.interpolate import make_interpolator
+from .kernels.wall_shear import make_wall_shear
 
 GHOST_WET = 0.1  # kernel sum at the ghost below which the boundary particle is dry (rho0)
 DET_LIMIT = 1e-3  # first-order fit's determinant below which the Shepard density is used
+FIRST_LAYER = 1.5  # ghost offsets under this many dp: the first layer (offset dp), not corners (1.83 dp)
 
 
 @numba.njit(cache=True, parallel=True)
@@ -72,7 +80,7 @@ class GhostDensityEvaluator(ForceEvaluator):
     """A ForceEvaluator that sets boundary densities from their ghost nodes after each rebuild."""
 
     def __init__(self, base: ForceEvaluator, *, dim, kernel, h, rho0, c0, g, gamma=7.0, periodic_axis=None,
-                 period=None, order=0):
+                 period=None, order=0, wall_function=False, nu=1.0e-6, dp=None):
         self.__dict__.update(base.__dict__)
         if order not in (0, 1):
             raise ValueError(f"mdbc order must be 0 or 1, got {order!r}")
@@ -83,6 +91,12 @@ class GhostDensityEvaluator(ForceEvaluator):
         self.rho0, self.g = float(rho0), float(g)
         self.B = c0 ** 2 * rho0 / gamma
         self.inv_gamma = 1.0 / gamma
+        if wall_function and dp is None:
+            raise ValueError("the wall function needs dp")
+        self.wall = make_wall_shear(dim, kernel, h, periodic_axis, period, reach) if wall_function else None
+        self.nu, self.dp = float(nu), dp
+        self._nodes = None  # (first-layer boundary indices, ghost points, velocity, kernel sum) of the last rebuild
+        self.wall_tau = np.zeros(0)  # tau/rho [m2 s-2] at the first layer's ghost nodes, last evaluation
 
     def neighbours(self, state):
         cl = super().neighbours(state)
@@ -98,6 +112,8 @@ class GhostDensityEvaluator(ForceEvaluator):
                         cl.cell_start, cl.cell_end, g.lo, g.inv_cell, g.ncell, GHOST_WET, DET_LIMIT, rho_g, grad,
                         order)
             _set_boundary_density_linear(state.rho, idx, rho_g, order, self.rho0)
+            if self.wall is not None:
+                self._sample_wall_nodes(state, cl, bnd, pts)
             return cl
         press = np.empty_like(state.rho)
         self._press(state.rho, press)
@@ -111,4 +127,38 @@ class GhostDensityEvaluator(ForceEvaluator):
                     cl.cell_end, g.lo, g.inv_cell, g.ncell, 0.0, 1.0, p, v, ks, solid)
         _set_boundary_density(state.rho, state.kind, state.pos, ghost, p, ks, self.rho0, self.g, self.B,
                               self.inv_gamma, GHOST_WET)
+        if self.wall is not None:
+            first = self._first_layer(ghost[bnd])
+            self._nodes = (np.flatnonzero(bnd)[first], pts[first], v[first], ks[first])
         return cl
+
+    def _first_layer(self, offsets):
+        gl = np.sqrt((offsets ** 2).sum(axis=1))
+        return (gl > 0.0) & (gl < FIRST_LAYER * self.dp)
+
+    def _sample_wall_nodes(self, state, cl, bnd, pts):
+        """The fluid velocity and kernel sum at the first layer's ghost nodes (the first-order path)."""
+        first = self._first_layer(state.extra["ghost"][bnd])
+        nodes = np.ascontiguousarray(pts[first])
+        k = nodes.shape[0]
+        p, v, ks, solid = np.zeros(k), np.zeros((k, state.dim)), np.zeros(k), np.zeros(k)
+        g = self.grid
+        self.sample(nodes, state.pos, state.vel, state.rho, state.rho, state.mass, state.kind, cl.cell_start,
+                    cl.cell_end, g.lo, g.inv_cell, g.ncell, 0.0, 1.0, p, v, ks, solid)
+        self._nodes = (np.flatnonzero(bnd)[first], nodes, v, ks)
+
+    def __call__(self, state, shepard=False):
+        b = super().__call__(state, shepard)
+        if self.wall is None:
+            return b
+        idx, nodes, v, ks = self._nodes
+        off = state.extra["ghost"][idx]
+        gl = np.sqrt((off ** 2).sum(axis=1))
+        normal = off / gl[:, None]
+        area = np.full(idx.shape[0], self.dp ** (state.dim - 1))
+        self.wall_tau = np.zeros(idx.shape[0])
+        cl, g = self.cells, self.grid
+        self.wall(np.ascontiguousarray(nodes), normal, 0.5 * gl, np.ascontiguousarray(state.vel[idx]), area,
+                  np.ascontiguousarray(v), ks, GHOST_WET, self.nu, self.rho0, state.pos, state.rho, state.kind,
+                  cl.cell_start, cl.cell_end, g.lo, g.inv_cell, g.ncell, b.acc, self.wall_tau)
+        return b

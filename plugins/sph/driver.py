@@ -84,13 +84,15 @@ class SPHRun:
         self.evaluator = make_evaluator(
             self.grid, kernel=o.kernel, h=self.h, rho0=scene.rho0, c0=self.c0, gravity=scene.g, alpha=alpha,
             sps=sps, nu=scene.nu, dp=dp, diffusion=diff.kind if diff else None, delta=diff.delta if diff else 0.0,
-            xsph=o.xsph, shepard=o.shepard_every > 0)
+            xsph=o.xsph, shepard=o.shepard_every > 0,
+            visc_bound=0.0 if o.wall_function else o.viscosity.boundary_factor)  # the wall function replaces them
         if o.boundary == "mdbc":
             from .boundary import GhostDensityEvaluator
 
             self.evaluator = GhostDensityEvaluator(self.evaluator, dim=dim, kernel=o.kernel, h=self.h,
                                                    rho0=scene.rho0, c0=self.c0, g=scene.g, periodic_axis=pax,
-                                                   period=period, order=o.mdbc_order)
+                                                   period=period, order=o.mdbc_order,
+                                                   wall_function="flow.wall_function" in effects, nu=scene.nu, dp=dp)
         self.integrator = make_integrator(o.integrator, self.evaluator, h=self.h, c0=self.c0, rho0=scene.rho0,
                                           cfl=o.cfl, move_boundary=self._move if self.motion else None,
                                           shepard_every=o.shepard_every)
@@ -149,6 +151,8 @@ class SPHRun:
         }
         if self.opts.boundary == "mdbc":
             attrs["mdbc_order"] = int(self.opts.mdbc_order)
+            attrs["wall_function"] = int(self.opts.wall_function)
+        attrs["viscosity_boundary_factor"] = 0.0 if self.opts.wall_function else self.opts.viscosity.boundary_factor
         return build_dataset(self.scene, self.series, attrs)
 
     # ------------------------------------------------------------------ checkpoints

@@ -112,3 +112,11 @@ def test_only_drops_what_the_plugin_does_not_provide(cases_dir):
     plan = make_plan(loaded.spec, only="sph")
     assert [s.plugin for s in plan.steps] == ["sph"]
     assert any("reference.openfoam" in n and "--only" in n for n in plan.notes)
+
+
+def test_wall_function_only_when_asked(cases_dir):
+    case = cases_dir / "runup_synolakis_2d.yaml"
+    assert "flow.wall_function" not in make_plan(load_case(case).spec).effect_names
+    plan = make_plan(load_case(case, ["solver.sph.boundary=mdbc", "solver.sph.wall_function=true"]).spec)
+    why = {e.effect: e.reason for e in plan.effects}
+    assert why["flow.wall_function"] == "solver.sph.wall_function = true"

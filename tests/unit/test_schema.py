@@ -84,6 +84,16 @@ def test_schema_errors_name_the_key(path, value, key):
     assert any(k == key for k, _ in probs), probs
 
 
+def test_wall_function_needs_mdbc():
+    raw = mutate("solver", {"sph": {"wall_function": True}})
+    probs = problems(raw)
+    assert any(k == "solver.sph" and "wall_function" in m and "mdbc" in m for k, m in probs), probs
+    raw["solver"]["sph"]["boundary"] = "mdbc"
+    assert CaseSpec.model_validate(raw).solver.sph.wall_function
+    assert problems(mutate("solver", {"sph": {"viscosity": {"boundary_factor": -1}}}))[0][0] == \
+        "solver.sph.viscosity.boundary_factor"
+
+
 def test_water_outside_tank():
     probs = problems(mutate("water.0.block.max", [2.5, 0.5]))
     assert probs[0][0] == "water.0.block" and "outside the tank" in probs[0][1]

@@ -41,7 +41,7 @@ def pair_geometry(pos, pax=None, period=None, h=None):
 
 
 def ref_rates(pos, vel, rho, press, mass, kind, *, dim, kk, h, rho0, c0, g, alpha, sps, nu, dp,
-              diffusion, delta, gamma, xsph, pax=None, period=None):
+              diffusion, delta, gamma, xsph, pax=None, period=None, visc_bound=1.0):
     n = len(pos)
     d, r2 = pair_geometry(pos, pax, period)
     r = np.sqrt(r2)
@@ -67,13 +67,14 @@ def ref_rates(pos, vel, rho, press, mass, kind, *, dim, kk, h, rho0, c0, g, alph
     mu = np.where(inside, np.abs(h * dot / (r2 + eta2)), 0.0).max(1)
     pr = press / rho**2
     pab = pr[:, None] + pr[None, :]
+    vf = np.where(fluid, 1.0, visc_bound)[None, :]  # the viscous terms' factor for a boundary b
     if alpha is not None:
         rbar = 0.5 * (rho[:, None] + rho[None, :])
-        pab = pab + np.where(dot < 0, -alpha * c0 * h * dot / (r2 + eta2) / rbar, 0.0)
+        pab = pab + vf * np.where(dot < 0, -alpha * c0 * h * dot / (r2 + eta2) / rbar, 0.0)
     acc = -(mb[..., None] * pab[..., None] * grad).sum(1)
     ff = fluid[:, None] & fluid[None, :]
     if sps:
-        lam = mb * 4 * nu * f * r2 / ((r2 + eta2) * (rho[:, None] + rho[None, :]))
+        lam = vf * mb * 4 * nu * f * r2 / ((r2 + eta2) * (rho[:, None] + rho[None, :]))
         acc += (lam[..., None] * dv).sum(1)
         vol = mass / rho
         # velocity gradient gv[a, i, j] = sum_b V_b (v_b - v_a)_i dW/dx_j
@@ -274,6 +275,8 @@ CONFIGS = [
     dict(alpha=0.01, sps=False, diffusion="fourtakas", xsph=None),
     dict(alpha=0.05, sps=False, diffusion="molteni", xsph=0.5),
     dict(alpha=None, sps=True, diffusion="fourtakas", xsph=None),
+    dict(alpha=0.1, sps=False, diffusion=None, xsph=None, visc_bound=0.0),
+    dict(alpha=0.01, sps=True, diffusion="fourtakas", xsph=None, visc_bound=0.3),
 ]
 
 
@@ -373,6 +376,8 @@ def test_make_rates_rejects_bad_options():
         make_rates(2, "wendland", 0.01, c0=10.0, sps=True)          # no dp
     with pytest.raises(ValueError):
         make_rates(2, "wendland", 0.01, c0=10.0, periodic_axis=0)   # no period
+    with pytest.raises(ValueError):
+        make_rates(2, "wendland", 0.01, c0=10.0, visc_bound=-1.0)
 
 
 # ----------------------------------------------------------------------------- dt, Shepard

@@ -26,6 +26,8 @@ Equations (r_ab = r_a - r_b, v_ab = v_a - v_b, grad = grad_a W_ab = f(r) r_ab):
   Pi_ab = -alpha c0 mu_ab / rho_ab (v_ab.r_ab < 0, else 0), mu_ab = h v_ab.r_ab/(r^2+eta^2),
   rho_ab = (rho_a + rho_b)/2, eta^2 = 0.01 h^2;
 * laminar (Lo & Shao 2002): + sum_b m_b 4 nu (r_ab.grad) / ((rho_a+rho_b)(r^2+eta^2)) v_ab;
+* both viscous terms times ``visc_bound`` (DualSPHysics' ViscoBoundFactor, default 1) for a
+  boundary b: 0 takes the wall's shear out and leaves its pressure (a free-slip wall);
 * SPS (Dalrymple & Rogers 2006, as DualSPHysics): + sum_{b fluid} m_b (tau_a + tau_b) . grad with
   tau/rho^2 from the Smagorinsky model (Cs = 0.12, blin = 0.0066, filter length dp), computed
   in a first pass from the velocity gradient (tau = 0 on boundary particles);
@@ -77,7 +79,7 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
                nu: float = 1.0e-6, dp: float | None = None, cs_smag: float = 0.12,
                blin: float = 0.0066, diffusion: str | None = "fourtakas", delta: float = 0.1,
                gamma: float = 7.0, xsph: float | None = None, periodic_axis: int | None = None,
-               period: float | None = None):
+               period: float | None = None, visc_bound: float = 1.0):
     """Build the jitted ``rates`` function with only the enabled terms (see module doc).
 
     gravity: scalar g (acts as -|g| along the last axis) or a (dim,) vector.
@@ -85,6 +87,7 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
     sps: laminar (nu) + SPS turbulence; needs ``dp`` (the Smagorinsky filter length).
     diffusion: None, "fourtakas" or "molteni", coefficient ``delta``.
     xsph: XSPH epsilon or None.
+    visc_bound: factor on the viscous terms of fluid-boundary pairs.
     """
     if dim not in (2, 3):
         raise ValueError("dim must be 2 or 3")
@@ -94,6 +97,8 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
         raise ValueError("sps needs dp (the Smagorinsky filter length)")
     if periodic_axis is not None and period is None:
         raise ValueError("periodic_axis needs period")
+    if visc_bound < 0.0:
+        raise ValueError("visc_bound must be >= 0")
     w_ker, f_ker = make_kernel(kernel_kind, dim, h)
     gvec = _gravity_vector(gravity, dim)
 
@@ -111,6 +116,8 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
     VISC = alpha is not None and alpha != 0.0
     ALPHA = float(alpha) if VISC else 0.0
     AV2 = 2.0 * ALPHA * C0 * H
+    VB = float(visc_bound)
+    SCALE_VB = VB != 1.0  # compiled in only when the wall's viscous terms are scaled
     SPS = bool(sps)
     NU4 = 4.0 * float(nu)
     SMAG = (float(cs_smag) * float(dp)) ** 2 if SPS else 0.0
@@ -295,9 +302,13 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
                     if m_ab > mumax:
                         mumax = m_ab
                     p_ab = pri + prho2[j]
+                    vf = 1.0
+                    if SCALE_VB:
+                        if kind[j] != 0:
+                            vf = VB
                     if VISC:
                         # Pi_ab = -alpha c0 mu_ab / rho_ab when v_ab.r_ab < 0 (branch-free)
-                        p_ab -= AV2 * min(dot_rr2, 0.0) / (rhoi + rhoj)
+                        p_ab -= vf * AV2 * min(dot_rr2, 0.0) / (rhoi + rhoj)
                     fac = -mj * p_ab * fr
                     ax += fac * dx
                     az += fac * dz
@@ -305,7 +316,7 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
                         ay += fac * dy
                     if SPS:
                         # laminar viscosity (Lo & Shao 2002)
-                        vt = mj * NU4 * fr * r2 * inv_r2e / (rhoi + rhoj)
+                        vt = vf * mj * NU4 * fr * r2 * inv_r2e / (rhoi + rhoj)
                         ax += vt * dvx
                         az += vt * dvz
                         if THREE:
@@ -356,5 +367,5 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
                     xsph_out[i, 1] = EPS * sy
 
     rates.flags = dict(dim=dim, kernel=kernel_kind, h=H, viscosity=VISC, sps=SPS,
-                       diffusion=diffusion, xsph=XSPH, periodic_axis=periodic_axis)
+                       diffusion=diffusion, xsph=XSPH, periodic_axis=periodic_axis, visc_bound=VB)
     return rates
