@@ -19,12 +19,14 @@
 #
 # Run-up (not an elevation gauge): requests.front {axis: x} reports front_position x_s(t), the
 #   largest x of the fluid particles within 2 dp of the bed, i.e. the shoreline. The maximum run-up
-#   is R = bed_z(max_t x_s) - d = max_t x_s / 19.85 (x_s > 0), measured against the lattice's initial
-#   shoreline: R = (max_t x_s - x_s(0)) / 19.85 removes the offset of the initial particle lattice
-#   (the water keeps dp/2 from the bed line, so its top layer, at d - dp/2, ends where the bed is
-#   at d - dp: x_s(0) ~ -19.85 dp). Compare R/d with Lab_runup.txt. The bed's boundary particles
-#   follow the slope (a lattice staircase of dp steps every 19.85 dp held the swash on its treads
-#   and gave R/d = 0.20 instead of ~0.55 at H/d = 0.3).
+#   is the shoreline's rise along the slope, R = (max_t x_s - x_ref) / 19.85, from the still water's
+#   shoreline x_ref as the wave finds it (the lowest x_s between the crest's passage at the toe and
+#   the maximum; tests/verification/test_sph_runup.py, runup). Not from x = 0: the lattice's water
+#   keeps dp/2 from the bed, so its top layer, at d - dp/2, ends where the bed is at d - dp (x_s(0)
+#   ~ -19.85 dp). Not from x_s(0) either: with mdbc the still water's edge creeps up the slope
+#   before the wave comes (0.25 m at dp 0.015); with dbc it stays. Compare R/d with Lab_runup.txt.
+#   The bed's boundary particles follow the slope (a lattice staircase of dp steps every 19.85 dp
+#   held the swash on its treads and gave R/d = 0.20 instead of ~0.55 at H/d = 0.3).
 #
 # Settings:
 #   CI (smoke test, tests/regression/test_study_cases.py): --set resolution.dp=0.05 --set time.end=0.1

@@ -3,13 +3,14 @@
 cases/runup_synolakis_2d.yaml (d = 0.3 m) in a shortened flume: the paddle stands far enough
 before the beach toe for the wave to be fully formed there (its half length to 0.05 H is 3.8 m
 at H/d = 0.04 and 1.2 m at H/d = 0.3), and the beach ends past the largest run-up. The maximum
-run-up R is the highest bed level the shoreline reaches: R = (max_t x_s - x_s(0)) / 19.85, x_s
-the furthest fluid particle within 2 dp of the bed (the case header explains the x_s(0)
-offset). The reference is Lab_runup.txt's R/d at the run's H/d, by a straight line fitted to
-the measurements within +-0.01 (non-breaking) or +-0.05 (breaking) of it: the measurements
-scatter by about 10 % between repeated and neighbouring runs. Tolerance 15 % (the issue's).
-In CI: the breaking wave H/d = 0.3 at d/dp = 20 (see RUNS for why not the non-breaking one); its
-run-up is outside the tolerance and checked as an expected failure, its stability strictly.
+run-up R is the rise of the shoreline x_s (the furthest fluid particle within 2 dp of the bed)
+along the slope: R = (max_t x_s - x_ref) / 19.85, x_ref the still water's shoreline just before
+the wave reaches it (see ``runup``). The reference is Lab_runup.txt's R/d at the run's H/d, by a
+straight line fitted to the measurements within +-0.01 (non-breaking) or +-0.05 (breaking) of it:
+the measurements scatter by about 10 % between repeated and neighbouring runs. Tolerance 15 % (the
+issue's). In CI: the breaking wave H/d = 0.3 at d/dp = 20 (see RUNS for why not the non-breaking
+one); its run-up is outside the tolerance and checked as an expected failure, its stability
+strictly.
 """
 
 from __future__ import annotations
@@ -42,6 +43,23 @@ def flume(height: float, flat: float, dp: float, end: float, x_end: float) -> tu
 RUNS = {
     0.3: (flume(0.09, 2.0, 0.015, 10.0, 4.0), 0.05),
 }
+
+
+def runup(ds) -> tuple[float, float, int]:
+    """(R, x_ref, index of the maximum): the shoreline's rise from x_ref to its maximum, over the slope.
+
+    x_ref is the lowest shoreline between the crest's passage at the toe gauge G_x20 and the
+    maximum: the still water's shoreline as the wave finds it. Not x = 0: the lattice's water ends
+    19.85 dp short of it (its top layer keeps dp/2 from the bed). Not x_s(0): with mDBC's wall the
+    still water's edge creeps up the slope before any wave comes (measured at dp 0.015: from -0.31 m
+    to -0.06 m within 2.5 s, 0.042 d of R if it were counted; with no wall shear, to +0.13 m); with
+    DBC it stays (2 mm), and x_ref is x_s(0).
+    """
+    xs = ds.front_position.values
+    i_max = int(np.nanargmax(xs))
+    i_toe = int(np.nanargmax(ds.elevation.sel(gauge="G_x20").values[:i_max + 1]))
+    x_ref = float(np.nanmin(xs[i_toe:i_max + 1]))
+    return (float(xs[i_max]) - x_ref) / SLOPE, x_ref, i_max
 
 
 def lab_runup(data_dir, hd: float, half_width: float) -> float:
@@ -80,11 +98,9 @@ def test_runup_against_synolakis(hd, data_dir, tmp_path):
     assert int(ds.n_through_walls.max()) == 0
     assert float(ds.mass[-1]) == float(ds.mass[0])
     assert float(ds.density_deviation_max.max()) < 0.05
-    xs = ds.front_position.values
-    i_max = int(np.nanargmax(xs))
+    R, _, i_max = runup(ds)
     # the shoreline has turned back at least 0.5 s before the run ends: the maximum is inside the run
     assert float(ds.time[-1] - ds.time[i_max]) >= 0.5
-    R = (xs[i_max] - xs[0]) / SLOPE
     ref = lab_runup(data_dir, hd, half_width)
     within = abs(R / D / ref - 1.0) <= 0.15
     # a strict expected failure for the run-up alone (the checks above must hold): once it passes,
