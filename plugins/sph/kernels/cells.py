@@ -232,6 +232,14 @@ def make_cells(dim: int, periodic_axis: int | None = None, reach: int = 1):
     return build_cells, build_segments, point_cell, cell_segments
 
 
+def make_point_search(dim: int, periodic_axis: int | None = None, period: float | None = None, reach: int = 1):
+    """``(point_cell, cell_segments, nseg, separation)``: what a gather around arbitrary points needs
+    (probes, ghost nodes, wall nodes), from ``make_cells``, ``segment_count`` and ``make_separation``."""
+    _, _, point_cell, cell_segments = make_cells(dim, periodic_axis, reach)
+    nseg = segment_count(dim, periodic_axis, reach)
+    return point_cell, cell_segments, nseg, make_separation(dim, periodic_axis, period)
+
+
 @memoize_factory
 def make_separation(dim: int, periodic_axis: int | None = None, period: float | None = None):
     """``separation(x, y, z, pos, j) -> (dx, dy, dz, r2)``: the vector from particle ``j`` to the

@@ -37,7 +37,7 @@ import numba
 import numpy as np
 from numba import prange
 
-from .cells import make_cells, make_separation, segment_count
+from .cells import make_point_search
 from .smoothing import make_kernel
 from ._memo import memoize_factory
 
@@ -47,12 +47,10 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
                       periodic_axis: int | None = None, period: float | None = None,
                       reach: int = 1):
     w_ker, _ = make_kernel(kernel_kind, dim, h)
-    _, _, point_cell, cell_segments = make_cells(dim, periodic_axis, reach)
-    NSEG = segment_count(dim, periodic_axis, reach)
+    point_cell, cell_segments, NSEG, separation = make_point_search(dim, periodic_axis, period, reach)
     THREE = dim == 3
     ZA = dim - 1
     SUPP2 = (2.0 * float(h)) ** 2
-    separation = make_separation(dim, periodic_axis, period)
 
     REACH = int(reach)
     SUPP = 2.0 * float(h)

@@ -32,7 +32,7 @@ import math
 import numba
 import numpy as np
 
-from .cells import make_cells, make_separation, segment_count
+from .cells import make_point_search
 from .smoothing import make_kernel
 from ._memo import memoize_factory
 
@@ -59,7 +59,7 @@ def friction_velocity(U, y, nu):
     re = U * y / nu
     lo = 0.0
     hi = 100.0
-    for _ in range(60):
+    for _ in range(45):  # u+ to 100 / 2^45 = 3e-12
         mid = 0.5 * (lo + hi)
         if mid * spalding_yplus(mid) < re:
             lo = mid
@@ -73,13 +73,11 @@ def friction_velocity(U, y, nu):
 def make_wall_shear(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
                     periodic_axis: int | None = None, period: float | None = None, reach: int = 1):
     w_ker, _ = make_kernel(kernel_kind, dim, h)
-    _, _, point_cell, cell_segments = make_cells(dim, periodic_axis, reach)
-    NSEG = segment_count(dim, periodic_axis, reach)
+    point_cell, cell_segments, NSEG, separation = make_point_search(dim, periodic_axis, period, reach)
     THREE = dim == 3
     ZA = dim - 1
     DIM = dim
     SUPP2 = (2.0 * float(h)) ** 2
-    separation = make_separation(dim, periodic_axis, period)
 
     @numba.njit(cache=False)
     def wall_shear(nodes, normal, y, v_wall, area, v_node, ks, wet, nu, rho0, pos, rho, kind, cell_start,
