@@ -22,13 +22,23 @@ if "PYTEST_XDIST_WORKER" in os.environ:
     os.environ.setdefault("NUMBA_NUM_THREADS", str(max(1, _cores // _workers)))
 
 
+BEYOND_CI = os.environ.get("TSUNAMICASE_BEYOND_CI", "") == "1"
+
+
 def pytest_collection_modifyitems(config, items):
     """The solver runs of minutes (marker ``long(seconds)``) first, longest first, so that under -n 2
-    the workers do not end with two of them back to back on one worker; the rest keep their order."""
+    the workers do not end with two of them back to back on one worker; the rest keep their order.
+    Runs marked ``beyond_ci(seconds)`` skip unless TSUNAMICASE_BEYOND_CI=1."""
     def cost(item):
-        mark = item.get_closest_marker("long")
+        mark = item.get_closest_marker("long") or item.get_closest_marker("beyond_ci")
         return -float(mark.args[0]) if mark else 0.0
     items.sort(key=cost)
+    if not BEYOND_CI:
+        for item in items:
+            mark = item.get_closest_marker("beyond_ci")
+            if mark:
+                item.add_marker(pytest.mark.skip(reason=f"a {mark.args[0]:.0f} s run beyond CI's budget: "
+                                                        "TSUNAMICASE_BEYOND_CI=1 runs it"))
 
 
 def have_openfoam() -> bool:

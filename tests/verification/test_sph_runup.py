@@ -8,9 +8,10 @@ along the slope: R = (max_t x_s - x_ref) / 19.85, x_ref the still water's shorel
 the wave reaches it (see ``runup``). The reference is Lab_runup.txt's R/d at the run's H/d, by a
 straight line fitted to the measurements within +-0.01 (non-breaking) or +-0.05 (breaking) of it:
 the measurements scatter by about 10 % between repeated and neighbouring runs. Tolerance 15 % (the
-issue's). In CI: the breaking wave H/d = 0.3 at d/dp = 20 (see RUNS for why not the non-breaking
-one); its run-up is outside the tolerance and checked as an expected failure, its stability
-strictly.
+issue's). In CI: the breaking wave H/d = 0.3 at d/dp = 20, DBC; its run-up is outside the tolerance
+and checked as an expected failure, its stability strictly. The non-breaking wave H/d = 0.04 at
+d/dp = 20 with mDBC and the wall function passes, but runs only with TSUNAMICASE_BEYOND_CI=1 (see
+WALL_FUNCTION).
 """
 
 from __future__ import annotations
@@ -35,13 +36,20 @@ def flume(height: float, flat: float, dp: float, end: float, x_end: float) -> tu
             f"requests.elevation=[{{name: G_x20, x: {TOE}}}, {{name: G_x0, x: 0.0}}]")
 
 
-# H/d: (overrides, half width of the H/d window for the reference fit). Only the breaking wave is
-# tested: the non-breaking one, flume(0.012, 4.0, 0.015, 14.0, 3.0) at H/d = 0.04, arrives at the
-# toe at its target height (12.2 mm) but is under one particle high (H/dp = 0.8), and its swash
-# reaches R/d = 0.052 against the measured 0.156 (-67 %, 763 s single-threaded); at d/dp = 40
-# (dp 0.0075, 6,821 s) 0.078 (-50 %): it needs a d/dp the CI cannot afford (docs/validation.md).
+# The non-breaking wave's run-up needs the bed's shear of a smooth wall: mDBC and its wall function
+# (docs/validation.md, "The walls' shear"). With the formulation's default shear (alpha's, between
+# fluid and boundary particles) the film stops at R/d 0.052 with DBC (-67 %) and 0.078 with mDBC
+# (-50 %); at d/dp = 40 DBC reaches 0.078 (6,821 s). With the wall function, 0.169 (+8.1 %) at
+# d/dp = 20; but that is a 1,539 s run, which with the breaking one (1,030 s) does not fit CI's 30
+# minutes on 2 cores: it runs with TSUNAMICASE_BEYOND_CI=1. Cheaper flumes were tried: the paddle
+# 2.5 m before the toe (1,067 s) brings the wave to the toe 12 % high (13.4 mm), and R/d 0.147 is
+# -16 % for that wave's H/d; d/dp = 15 (699 s) lets a particle out of the tank at 6.5-7.8 s.
+WALL_FUNCTION = ("solver.sph.boundary=mdbc", "solver.sph.wall_function=true")
+
+# H/d: (overrides, half width of the H/d window for the reference fit, marks)
 RUNS = {
-    0.3: (flume(0.09, 2.0, 0.015, 10.0, 4.0), 0.05),
+    0.04: (flume(0.012, 4.0, 0.015, 14.0, 3.0) + WALL_FUNCTION, 0.01, pytest.mark.beyond_ci(1540)),
+    0.3: (flume(0.09, 2.0, 0.015, 10.0, 4.0), 0.05, pytest.mark.long(1030)),
 }
 
 
@@ -86,14 +94,14 @@ def lab_runup(data_dir, hd: float, half_width: float) -> float:
 RUNUP_OUT_OF_TOLERANCE = {0.3: "breaking run-up R/d +16 % at d/dp = 20 (limit 15 %): docs/validation.md"}
 
 
-@pytest.mark.long(1030)
-@pytest.mark.parametrize("hd", sorted(RUNS))
+@pytest.mark.parametrize("hd", [pytest.param(hd, marks=RUNS[hd][2]) for hd in sorted(RUNS)])
 def test_runup_against_synolakis(hd, data_dir, tmp_path):
-    sets, half_width = RUNS[hd]
+    sets, half_width, _ = RUNS[hd]
     code, ds = run_cached("runup_synolakis_2d.yaml", sets, str(tmp_path))
     assert code == 0
     # the run stayed physical: no particle left the tank or passed a wall at any output, the mass
-    # stayed, the density stayed bounded (measured: n_outside 0 throughout, deviation at most 4.1 %)
+    # stayed, the density stayed bounded (measured: n_outside 0 throughout, deviation at most 4.1 %
+    # breaking, 1.3 % non-breaking)
     assert int(ds.n_outside.max()) == 0
     assert int(ds.n_through_walls.max()) == 0
     assert float(ds.mass[-1]) == float(ds.mass[0])
