@@ -120,15 +120,19 @@ def test_runup_against_synolakis(hd, data_dir, tmp_path):
 
 
 @pytest.mark.long(60)
-def test_mdbc_still_water_over_the_beach_stays_level(tmp_path):
+@pytest.mark.parametrize("wall_function", [False, True], ids=["alpha_shear", "wall_function"])
+def test_mdbc_still_water_over_the_beach_stays_level(wall_function, tmp_path):
     # mDBC takes the water to dp/2 of the bed line; generation stands the water columns there
     # (generation.fit_columns_to_bed). Without it the still water sank into the lattice's gap over the
     # slope and the set-down ran along the flume. The test's flume at dp = 0.03 m, no wave, 2 s; the
     # level 2 m before the toe, measured: -0.56 to +1.43 mm fitted, down to -4.9 mm with the lattice's
     # columns (DBC on the lattice: -0.9 to +0.4 mm). The gauges on the slope itself read each
     # column's half-particle rounding (up to +-9.6 mm at dp 0.03), so the flat part is the measure.
+    # With the wall function (the non-breaking run-up's wall): -0.61 to +1.42 mm, 46 s.
     sets = flume(0.012, 4.0, 0.03, 2.0, 3.0)[:-1] + ("wave=null", "solver.sph.boundary=mdbc",
                                                      "requests.elevation=[{name: G_flat, x: -8.0}]")
+    if wall_function:
+        sets += ("solver.sph.wall_function=true",)
     code, ds = run_cached("runup_synolakis_2d.yaml", sets, str(tmp_path))
     assert code == 0
     eta = ds.elevation.sel(gauge="G_flat").values
