@@ -31,6 +31,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import ndimage
 
+from .kernels.eos import hydrostatic_density
+
 FLUID, BOUNDARY = 0, 1
 
 
@@ -176,7 +178,8 @@ def generate(scene, h: float, layers: int, paddle: float | None = None, hydrosta
         # boundary particles: the water column above them (the highest surface over the same column)
         col_surface = _column_surface(pts, fluid, surf, dim, shape)
         depth_b = np.clip(col_surface[keep] - out_pos[:, -1], 0.0, None)
-        rho = _rho_at_depth(scene, np.where(kind == FLUID, depth_f, depth_b), hydrostatic_c0, gamma)
+        depth = np.where(kind == FLUID, depth_f, depth_b)
+        rho = hydrostatic_density(depth, scene.rho0, hydrostatic_c0, scene.g, gamma)
     gh = np.where(fluid[keep][:, None], 0.0, ghost[keep])
     n_bnd = int(bnd.sum())
     # particles off the lattice: water added on top of the fitted columns, the bed's aligned layers
@@ -316,13 +319,8 @@ def _hydrostatic_rho(scene, pts: np.ndarray, c0: float | None, gamma: float) -> 
     """Density under the initial water surface over each point (inverse Tait; rho0 without c0)."""
     if c0 is None:
         return np.full(len(pts), scene.rho0)
-    return _rho_at_depth(scene, np.clip(_water_surface(scene, pts[:, 0]) - pts[:, -1], 0.0, None), c0, gamma)
-
-
-def _rho_at_depth(scene, depth: np.ndarray, c0: float, gamma: float) -> np.ndarray:
-    """Tait density at ``depth`` [m] under still water, B = c0^2 rho0 / gamma."""
-    B = c0 ** 2 * scene.rho0 / gamma
-    return scene.rho0 * (1.0 + scene.rho0 * scene.g * depth / B) ** (1.0 / gamma)
+    depth = np.clip(_water_surface(scene, pts[:, 0]) - pts[:, -1], 0.0, None)
+    return hydrostatic_density(depth, scene.rho0, c0, scene.g, gamma)
 
 
 def _water_surface(scene, x: np.ndarray) -> np.ndarray:
