@@ -95,8 +95,7 @@ class GhostDensityEvaluator(ForceEvaluator):
             raise ValueError("the wall function needs dp")
         self.wall = make_wall_shear(dim, kernel, h, periodic_axis, period, reach) if wall_function else None
         self.nu, self.dp = float(nu), dp
-        self._nodes = None  # (first-layer boundary indices, ghost points, velocity, kernel sum) of the last rebuild
-        self.wall_tau = np.zeros(0)  # tau/rho [m2 s-2] at the first layer's ghost nodes, last evaluation
+        self._nodes = None  # the first layer's wall nodes at the last rebuild (see _set_wall_nodes)
 
     def neighbours(self, state):
         cl = super().neighbours(state)
@@ -128,37 +127,42 @@ class GhostDensityEvaluator(ForceEvaluator):
         _set_boundary_density(state.rho, state.kind, state.pos, ghost, p, ks, self.rho0, self.g, self.B,
                               self.inv_gamma, GHOST_WET)
         if self.wall is not None:
-            first = self._first_layer(ghost[bnd])
-            self._nodes = (np.flatnonzero(bnd)[first], pts[first], v[first], ks[first])
+            first = self._first_layer(state, bnd)
+            self._set_wall_nodes(state, bnd, first, pts[first], v[first], ks[first])
         return cl
 
-    def _first_layer(self, offsets):
-        gl = np.sqrt((offsets ** 2).sum(axis=1))
+    def _first_layer(self, state, bnd):
+        """Mask over the boundary particles: those of the first layer (ghost offset about dp)."""
+        gl = np.sqrt((state.extra["ghost"][bnd] ** 2).sum(axis=1))
         return (gl > 0.0) & (gl < FIRST_LAYER * self.dp)
 
     def _sample_wall_nodes(self, state, cl, bnd, pts):
         """The fluid velocity and kernel sum at the first layer's ghost nodes (the first-order path)."""
-        first = self._first_layer(state.extra["ghost"][bnd])
+        first = self._first_layer(state, bnd)
         nodes = np.ascontiguousarray(pts[first])
         k = nodes.shape[0]
         p, v, ks, solid = np.zeros(k), np.zeros((k, state.dim)), np.zeros(k), np.zeros(k)
         g = self.grid
         self.sample(nodes, state.pos, state.vel, state.rho, state.rho, state.mass, state.kind, cl.cell_start,
                     cl.cell_end, g.lo, g.inv_cell, g.ncell, 0.0, 1.0, p, v, ks, solid)
-        self._nodes = (np.flatnonzero(bnd)[first], nodes, v, ks)
+        self._set_wall_nodes(state, bnd, first, nodes, v, ks)
+
+    def _set_wall_nodes(self, state, bnd, first, nodes, v, ks):
+        """The wall function's inputs for this rebuild: the first layer's indices, ghost nodes, unit
+        normals, node distances from the wall (half the ghost offset), fluid velocity and kernel sum."""
+        idx = np.flatnonzero(bnd)[first]
+        off = state.extra["ghost"][idx]
+        gl = np.sqrt((off ** 2).sum(axis=1))
+        self._nodes = (idx, np.ascontiguousarray(nodes), off / gl[:, None], 0.5 * gl, np.ascontiguousarray(v), ks)
 
     def __call__(self, state, shepard=False):
         b = super().__call__(state, shepard)
         if self.wall is None:
             return b
-        idx, nodes, v, ks = self._nodes
-        off = state.extra["ghost"][idx]
-        gl = np.sqrt((off ** 2).sum(axis=1))
-        normal = off / gl[:, None]
+        idx, nodes, normal, y, v, ks = self._nodes
         area = np.full(idx.shape[0], self.dp ** (state.dim - 1))
-        self.wall_tau = np.zeros(idx.shape[0])
+        tau = np.empty(idx.shape[0])  # tau/rho at each node (not kept)
         cl, g = self.cells, self.grid
-        self.wall(np.ascontiguousarray(nodes), normal, 0.5 * gl, np.ascontiguousarray(state.vel[idx]), area,
-                  np.ascontiguousarray(v), ks, GHOST_WET, self.nu, self.rho0, state.pos, state.rho, state.kind,
-                  cl.cell_start, cl.cell_end, g.lo, g.inv_cell, g.ncell, b.acc, self.wall_tau)
+        self.wall(nodes, normal, y, np.ascontiguousarray(state.vel[idx]), area, v, ks, GHOST_WET, self.nu, self.rho0,
+                  state.pos, state.rho, state.kind, cl.cell_start, cl.cell_end, g.lo, g.inv_cell, g.ncell, b.acc, tau)
         return b
