@@ -16,6 +16,7 @@ density through the inverse Tait equation (dry ghosts: rho0). That is the zeroth
 fit, extrapolated back to the particle, falling back to the Shepard density where the fluid
 fills too thin a band of the ghost's support (DualSPHysics' determinant limit, 1e-3). Both
 clamp the particle's pressure at 0 (density >= rho0), as DBC's wall does not pull the fluid.
+The densities are written by ``kernels/wall_density.py``; this module gathers their inputs.
 
 Ghost offsets come from the generation lattice (``generation.ghost_offsets``): the nearest open
 lattice site of each solid site gives the normal, the wall surface lies half a site
@@ -38,14 +39,13 @@ gradient that balances gravity and nothing that pushes it out.
 
 from __future__ import annotations
 
-import numba
 import numpy as np
-from numba import prange
 
 from .integrator import ForceEvaluator
 from .kernels.eos import make_tait
 from .kernels.ghost import make_ghost_density
 from .kernels.interpolate import make_interpolator
+from .kernels.wall_density import make_wall_density
 from .kernels.wall_shear import make_wall_shear
 
 GHOST_WET = 0.1  # kernel sum at the ghost below which the boundary particle is dry (rho0)
@@ -53,52 +53,12 @@ DET_LIMIT = 1e-3  # first-order fit's determinant below which the Shepard densit
 FIRST_LAYER = 1.5  # ghost offsets under this many dp: the first layer (offset dp), not corners (1.83 dp)
 
 
-@numba.njit(cache=True, parallel=True)
-def _set_boundary_density(rho, kind, pos, ghost, p_ghost, ks, rho0, g, B, inv_gamma, wet):
-    za = pos.shape[1] - 1
-    m = 0
-    for i in range(kind.shape[0]):
-        if kind[i] != 0:
-            m += 1
-    idx = np.empty(m, np.int64)
-    m = 0
-    for i in range(kind.shape[0]):
-        if kind[i] != 0:
-            idx[m] = i
-            m += 1
-    for k in prange(m):
-        i = idx[k]
-        if ks[k] < wet:
-            rho[i] = rho0
-            continue
-        p = p_ghost[k] + rho0 * g * ghost[i, za]  # the ghost lies above (floor) or level (side wall)
-        if p < 0.0:
-            p = 0.0
-        rho[i] = rho0 * (1.0 + p / B) ** inv_gamma
-
-
-@numba.njit(cache=True, parallel=True)
-def _raise_to_own_pressure(rho, idx, pos, p_own, ks_own, rho0, g, B, inv_gamma):
-    """Boundary particle ``idx[k]``: rho = max(rho, Tait^-1(p_own[k] - rho0 g z)) where it has fluid
-    neighbours (``ks_own[k] > 0``). ``p_own`` is the Shepard mean of p + rho0 g z over them."""
-    za = pos.shape[1] - 1
-    for k in prange(idx.shape[0]):
-        if ks_own[k] <= 0.0:
-            continue
-        i = idx[k]
-        p = p_own[k] - rho0 * g * pos[i, za]
-        if p <= 0.0:
-            continue
-        r = rho0 * (1.0 + p / B) ** inv_gamma
-        if r > rho[i]:
-            rho[i] = r
-
-
-@numba.njit(cache=True, parallel=True)
-def _set_boundary_density_linear(rho, idx, rho_ghost, order, rho0):
-    for k in prange(idx.shape[0]):
-        r = rho_ghost[k] if order[k] >= 0 else rho0
-        rho[idx[k]] = r if r > rho0 else rho0
+def _ghost_length(state):
+    """|ghost offset| per particle (0 for fluid). Fixed per particle: computed once, kept in
+    ``state.extra`` and so permuted (and checkpointed) with the state."""
+    if "_ghost_len" not in state.extra:
+        state.extra["_ghost_len"] = np.sqrt((state.extra["ghost"] ** 2).sum(axis=1))
+    return state.extra["_ghost_len"]
 
 
 class GhostDensityEvaluator(ForceEvaluator):
@@ -113,9 +73,8 @@ class GhostDensityEvaluator(ForceEvaluator):
         self.sample, _, _ = make_interpolator(dim, kernel, h, periodic_axis, period, reach)
         self.linear = make_ghost_density(dim, kernel, h, periodic_axis, period, reach) if order == 1 else None
         _, _, self._press = make_tait(rho0, c0, gamma)
+        self._from_ghost, self._from_linear, self._raise = make_wall_density(rho0, c0, gamma, g)
         self.rho0, self.g = float(rho0), float(g)
-        self.B = c0 ** 2 * rho0 / gamma
-        self.inv_gamma = 1.0 / gamma
         if wall_function and dp is None:
             raise ValueError("the wall function needs dp")
         self.wall = make_wall_shear(dim, kernel, h, periodic_axis, period, reach) if wall_function else None
@@ -136,7 +95,7 @@ class GhostDensityEvaluator(ForceEvaluator):
             self.linear(pts, np.ascontiguousarray(-ghost[bnd]), state.pos, state.rho, state.mass, state.kind,
                         cl.cell_start, cl.cell_end, g.lo, g.inv_cell, g.ncell, GHOST_WET, DET_LIMIT, rho_g, grad,
                         order)
-            _set_boundary_density_linear(state.rho, idx, rho_g, order, self.rho0)
+            self._from_linear(state.rho, idx, rho_g, order)
             if self.own_pressure:
                 press = np.empty_like(state.rho)
                 self._press(state.rho, press)
@@ -151,11 +110,10 @@ class GhostDensityEvaluator(ForceEvaluator):
         v = np.zeros((nb, state.dim))
         ks = np.zeros(nb)
         solid = np.zeros(nb)
-        # kc_limit 0: every ghost node is "wet" here, _set_boundary_density applies GHOST_WET itself
+        # kc_limit 0: every ghost node is "wet" here, _from_ghost applies GHOST_WET itself
         self.sample(pts, state.pos, state.vel, state.rho, press, state.mass, state.kind, cl.cell_start,
                     cl.cell_end, g.lo, g.inv_cell, g.ncell, 0.0, 1.0, p, v, ks, solid)
-        _set_boundary_density(state.rho, state.kind, state.pos, ghost, p, ks, self.rho0, self.g, self.B,
-                              self.inv_gamma, GHOST_WET)
+        self._from_ghost(state.rho, np.flatnonzero(bnd), np.ascontiguousarray(ghost[bnd, -1]), p, ks, GHOST_WET)
         if self.own_pressure:
             self._raise_to_own(state, cl, press)
         if self.wall is not None:
@@ -169,10 +127,8 @@ class GhostDensityEvaluator(ForceEvaluator):
         hydrostatic difference to it (Adami et al. 2012). Deeper particles reach fluid only once it
         has crossed the nearer ones. Leaving them out halves what the floor costs in 3-D: Kleefsman
         at dp 0.05 m, 1.28 times plain mDBC per step over every boundary particle, 1.14 over these."""
-        if "_own_near" not in state.extra:  # fixed per particle: computed once, permuted with the state
-            gl = np.sqrt((state.extra["ghost"] ** 2).sum(axis=1))
-            state.extra["_own_near"] = (state.kind != 0) & (gl > 0.0) & (gl < 2.0 * self.h)
-        idx = np.flatnonzero(state.extra["_own_near"])
+        gl = _ghost_length(state)
+        idx = np.flatnonzero((state.kind != 0) & (gl > 0.0) & (gl < 2.0 * self.h))
         za = state.dim - 1
         ph = press + self.rho0 * self.g * state.pos[:, za]
         pts = np.ascontiguousarray(state.pos[idx])
@@ -181,11 +137,11 @@ class GhostDensityEvaluator(ForceEvaluator):
         g = self.grid
         self.sample(pts, state.pos, state.vel, state.rho, ph, state.mass, state.kind, cl.cell_start,
                     cl.cell_end, g.lo, g.inv_cell, g.ncell, 0.0, 1.0, p, v, ks, solid)
-        _raise_to_own_pressure(state.rho, idx, state.pos, p, ks, self.rho0, self.g, self.B, self.inv_gamma)
+        self._raise(state.rho, idx, np.ascontiguousarray(state.pos[idx, za]), p, ks)
 
     def _first_layer(self, state, bnd):
         """Mask over the boundary particles: those of the first layer (ghost offset about dp)."""
-        gl = np.sqrt((state.extra["ghost"][bnd] ** 2).sum(axis=1))
+        gl = _ghost_length(state)[bnd]
         return (gl > 0.0) & (gl < FIRST_LAYER * self.dp)
 
     def _sample_wall_nodes(self, state, cl, bnd, pts):
@@ -204,7 +160,7 @@ class GhostDensityEvaluator(ForceEvaluator):
         normals, node distances from the wall (half the ghost offset), fluid velocity and kernel sum."""
         idx = np.flatnonzero(bnd)[first]
         off = state.extra["ghost"][idx]
-        gl = np.sqrt((off ** 2).sum(axis=1))
+        gl = _ghost_length(state)[idx]
         self._nodes = (idx, np.ascontiguousarray(nodes), off / gl[:, None], 0.5 * gl, np.ascontiguousarray(v), ks)
 
     def __call__(self, state, shepard=False):

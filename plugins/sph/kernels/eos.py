@@ -28,7 +28,6 @@ def make_tait(rho0: float, c0: float, gamma: float = 7.0):
     G = float(gamma)
     INV_G = 1.0 / G
     B = tait_B(RHO0, float(c0), G)
-    INV_B = 1.0 / B
     SEVEN = G == 7.0
 
     @numba.njit(cache=False)
@@ -41,7 +40,7 @@ def make_tait(rho0: float, c0: float, gamma: float = 7.0):
 
     @numba.njit(cache=False)
     def density(p):
-        return RHO0 * (1.0 + p * INV_B) ** INV_G
+        return RHO0 * (1.0 + p / B) ** INV_G
 
     @numba.njit(cache=False, parallel=True)
     def pressure_all(rho, out):
