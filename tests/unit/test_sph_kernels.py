@@ -509,3 +509,30 @@ def test_interpolator_refuses_a_grid_with_another_reach():
     ksum2(pts, pos, one, one, kind, cl.cell_start, cl.cell_end, grid.lo, grid.inv_cell,
           grid.ncell, out)
     assert np.all(out > 0)
+
+
+def test_elevation_ignores_a_splash_above_a_dry_gap():
+    """A still layer H deep and a detached blob higher up on the same line: the gauge reads the layer
+    (the top of the lowest wet stretch), not the blob; with the blob alone over a dry bed it reads the
+    blob's top (the lowest wet stretch is then the blob)."""
+    dim, dp = 2, 0.02
+    H, W = 0.2, 0.6
+    layer = np.stack(np.meshgrid((np.arange(round(W / dp)) + 0.5) * dp, (np.arange(round(H / dp)) + 0.5) * dp,
+                                 indexing="ij"), -1).reshape(-1, dim)
+    blob = np.stack(np.meshgrid(W / 2 + (np.arange(6) - 2.5) * dp, 0.5 + (np.arange(4) + 0.5) * dp,
+                                indexing="ij"), -1).reshape(-1, dim)  # z 0.5 .. 0.58, over the gauge
+    h = math.sqrt(dim) * dp
+    _, _, elevation = make_interpolator(dim, "wendland", h)
+    reads = {}
+    for name, pos in {"layer": layer, "both": np.vstack([layer, blob]), "blob": blob}.items():
+        n = len(pos)
+        rho, mass, kind = np.full(n, 1000.0), np.full(n, 1000.0 * dp ** dim), np.zeros(n, np.int8)
+        grid, cl, (sp, sr, sm, sk) = sorted_system(pos, h, np.full(dim, -0.1), np.full(dim, 1.0), None, None,
+                                                   rho, mass, kind)
+        out = np.empty(1)
+        elevation(np.array([[W / 2]]), np.zeros(1), np.array([0.9]), dp / 2, sp, sr, sm, sk, cl.cell_start,
+                  cl.cell_end, grid.lo, grid.inv_cell, grid.ncell, 0.5, out)
+        reads[name] = out[0]
+    assert reads["layer"] == pytest.approx(H, abs=0.1 * dp)
+    assert reads["both"] == reads["layer"]
+    assert reads["blob"] == pytest.approx(0.58, abs=0.5 * dp)

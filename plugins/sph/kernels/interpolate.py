@@ -20,9 +20,11 @@ Values use FLUID particles only, as DualSPHysics' MeasureTool.
 * ``elevation(gauges, z0, z1, dz, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, threshold,
   out)``: gauges (G, dim-1) float64 = the horizontal position (x) or (x, y) of each vertical
   line; z0, z1 (G,) float64 the bottom (bed) and top of the scan; dz the scan step (dp/2).
-  S is sampled at z0, z0+dz, ... <= z1; ``out[g]`` (G,) is the highest z where S >= threshold
-  (0.5), refined by linear interpolation of S to the crossing with the next (dry) sample;
-  z0 when no sample is wet; z1 when the top sample is wet.
+  S is sampled at z0, z0+dz, ... <= z1; ``out[g]`` (G,) is the top of the lowest wet stretch:
+  the last sample with S >= threshold (0.5) above the first wet one before a dry one, refined by
+  linear interpolation of S to the crossing with that dry sample; z0 when no sample is wet; z1
+  when the stretch reaches the top. Water above a dry gap (a splash crossing the line) is not
+  counted, as a wire gauge does not count it.
 
 ``lo, inv_cell, ncell`` are ``CellGrid.lo, .inv_cell, .ncell`` and ``reach`` must be the grid's;
 ``cell_start, cell_end`` are ``CellList.cell_start, .cell_end`` of the current (sorted) particle
@@ -162,10 +164,14 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
             s, _, _ = _gather(x, y, z, pos, pos, rho, rho, mass, kind, segs, 0, False, dummy, True, False)
             ks[g, k] = s
         for g in range(ng):
+            k = 0  # up to the first wet sample (the bed's own sample may read just under the threshold)
+            while k < nz and ks[g, k] >= 0.0 and ks[g, k] < threshold:
+                k += 1
             top = -1
-            for k in range(nz):
-                if ks[g, k] >= threshold:
-                    top = k
+            if k < nz and ks[g, k] >= threshold:
+                top = k  # then up to the last wet sample of that stretch: water above a dry gap is a splash
+                while top + 1 < nz and ks[g, top + 1] >= threshold:
+                    top += 1
             if top < 0:
                 out[g] = z0[g]
             elif top == nz - 1 or ks[g, top + 1] < 0.0:
