@@ -21,10 +21,10 @@ Values use FLUID particles only, as DualSPHysics' MeasureTool.
   out)``: gauges (G, dim-1) float64 = the horizontal position (x) or (x, y) of each vertical
   line; z0, z1 (G,) float64 the bottom (bed) and top of the scan; dz the scan step (dp/2).
   S is sampled at z0, z0+dz, ... <= z1; ``out[g]`` (G,) is the top of the lowest wet stretch:
-  the last sample with S >= threshold (0.5) above the first wet one before a dry one, refined by
-  linear interpolation of S to the crossing with that dry sample; z0 when no sample is wet; z1
-  when the stretch reaches the top. Water above a dry gap (a splash crossing the line) is not
-  counted, as a wire gauge does not count it.
+  scanning up from z0, the last sample of the first run of samples with S >= threshold (0.5),
+  refined by linear interpolation of S to the crossing with the dry sample above it; z0 when no
+  sample is wet; z1 when the stretch reaches the top. Water above a dry gap (a splash crossing
+  the line) is not counted, as a wire gauge does not count it.
 
 ``lo, inv_cell, ncell`` are ``CellGrid.lo, .inv_cell, .ncell`` and ``reach`` must be the grid's;
 ``cell_start, cell_end`` are ``CellList.cell_start, .cell_end`` of the current (sorted) particle
