@@ -86,10 +86,10 @@ class GhostDensityEvaluator(ForceEvaluator):
         cl = super().neighbours(state)
         ghost = state.extra["ghost"]
         bnd = state.kind != 0
+        idx = np.flatnonzero(bnd)
         pts = np.ascontiguousarray(state.pos[bnd] + ghost[bnd])
         g = self.grid
         if self.linear is not None:
-            idx = np.flatnonzero(bnd)
             nb = idx.shape[0]
             rho_g, grad, order = np.empty(nb), np.empty((nb, state.dim)), np.empty(nb, np.int64)
             self.linear(pts, np.ascontiguousarray(-ghost[bnd]), state.pos, state.rho, state.mass, state.kind,
@@ -113,7 +113,7 @@ class GhostDensityEvaluator(ForceEvaluator):
         # kc_limit 0: every ghost node is "wet" here, _from_ghost applies GHOST_WET itself
         self.sample(pts, state.pos, state.vel, state.rho, press, state.mass, state.kind, cl.cell_start,
                     cl.cell_end, g.lo, g.inv_cell, g.ncell, 0.0, 1.0, p, v, ks, solid)
-        self._from_ghost(state.rho, np.flatnonzero(bnd), np.ascontiguousarray(ghost[bnd, -1]), p, ks, GHOST_WET)
+        self._from_ghost(state.rho, idx, np.ascontiguousarray(ghost[bnd, -1]), p, ks, GHOST_WET)
         if self.own_pressure:
             self._raise_to_own(state, cl, press)
         if self.wall is not None:
