@@ -27,7 +27,8 @@
 #   before the wave comes (0.25 m at dp 0.015); with dbc it stays. Compare R/d with Lab_runup.txt.
 #   The bed's shear decides where the thin swash stops: the non-breaking wave needs mDBC with the
 #   smooth-wall law of the wall, --set solver.sph.boundary=mdbc --set solver.sph.wall_function=true
-#   (R/d within 8 % at d/dp 20; the default DBC with alpha's shear at the wall: -67 %); the breaking
+#   (R/d within 8 % at d/dp 20; the default DBC with alpha's shear at the wall: -67 %; CI's test adds
+#   --set solver.sph.coef_sound=7, 1.41 times fewer steps, R/d -4.6 %); the breaking
 #   wave overshoots with it (docs/validation.md). The bed's boundary particles follow the slope (a
 #   lattice staircase of dp steps every 19.85 dp held the swash on its treads and gave R/d = 0.20
 #   instead of ~0.55 at H/d = 0.3).

@@ -8,10 +8,11 @@ along the slope: R = (max_t x_s - x_ref) / 19.85, x_ref the still water's shorel
 the wave reaches it (see ``runup``). The reference is Lab_runup.txt's R/d at the run's H/d, by a
 straight line fitted to the measurements within +-0.01 (non-breaking) or +-0.05 (breaking) of it:
 the measurements scatter by about 10 % between repeated and neighbouring runs. Tolerance 15 % (the
-issue's). In CI: the breaking wave H/d = 0.3 at d/dp = 20, DBC; its run-up is outside the tolerance
-and checked as an expected failure, its stability strictly. The non-breaking wave H/d = 0.04 at
-d/dp = 20 with mDBC and the wall function passes, but runs only with TSUNAMICASE_BEYOND_CI=1 (see
-WALL_FUNCTION). So does the breaking wave at d/dp = 30 with its swash held together (TENSILE).
+issue's). In CI: the non-breaking wave H/d = 0.04 at d/dp = 20 with mDBC, the wall function and a
+sound speed of 7 sqrt(g d) (see NON_BREAKING), which passes; and the breaking wave H/d = 0.3 at
+d/dp = 20, DBC, whose run-up is outside the tolerance and checked as an expected failure, its
+stability strictly. The breaking wave at d/dp = 30 with its swash held together (TENSILE) passes,
+but runs only with TSUNAMICASE_BEYOND_CI=1.
 """
 
 from __future__ import annotations
@@ -40,11 +41,18 @@ def flume(height: float, flat: float, dp: float, end: float, x_end: float) -> tu
 # (docs/validation.md, "The walls' shear"). With the formulation's default shear (alpha's, between
 # fluid and boundary particles) the film stops at R/d 0.052 with DBC (-67 %) and 0.078 with mDBC
 # (-50 %); at d/dp = 40 DBC reaches 0.078 (6,821 s). With the wall function, 0.169 (+8.1 %) at
-# d/dp = 20; but that is a 1,539 s run, which with the breaking one (1,030 s) does not fit CI's 30
-# minutes on 2 cores: it runs with TSUNAMICASE_BEYOND_CI=1. Cheaper flumes were tried: the paddle
-# 2.5 m before the toe (1,067 s) brings the wave to the toe 12 % high (13.4 mm), and R/d 0.147 is
-# -16 % for that wave's H/d; d/dp = 15 (699 s) lets a particle out of the tank at 6.5-7.8 s.
+# d/dp = 20; but that is a 1,539 s run, which with the breaking one (544 s in CI) does not fit CI's
+# 30 minutes on 2 cores. Cheaper flumes were tried: the paddle 2.5 m before the toe (1,067 s)
+# brings the wave to the toe 12 % high (13.4 mm), and R/d 0.147 is -16 % for that wave's H/d;
+# d/dp = 15 (699 s) lets a particle out of the tank at 6.5-7.8 s.
 WALL_FUNCTION = ("solver.sph.boundary=mdbc", "solver.sph.wall_function=true")
+
+# What CI affords: the time step is bound by the sound speed (dt = 0.2 h / c0), and the case's
+# c0 = 10 sqrt(g d) = 17.2 m/s is 21 times this wave's fastest water, the shoreline at up to
+# 0.83 m/s. At 7 sqrt(g d) (12.0 m/s, 14 times it; the bed's still water 2 % over rho0 instead of
+# 1 %) the run takes 1.41 times fewer steps: R/d 0.149 (-4.6 %), 833 s on one thread beside
+# another run; on the beach to x = 4 m 0.152 (-2.8 %) (docs/validation.md).
+NON_BREAKING = WALL_FUNCTION + ("solver.sph.coef_sound=7",)
 
 # The breaking wave with its swash held together (Monaghan's artificial pressure, docs/validation.md):
 # R/d 0.405 (-25.5 %) at d/dp = 20 in the CI flume, 0.491 (-9.5 %) at d/dp = 30 (1,368 s on two
@@ -55,8 +63,8 @@ TENSILE = ("solver.sph.tensile_correction=0.2",)
 
 # id: (H/d, overrides, half width of the H/d window for the reference fit, marks)
 RUNS = {
-    "0.04": (0.04, flume(0.012, 4.0, 0.015, 14.0, 3.0) + WALL_FUNCTION, 0.01, pytest.mark.beyond_ci(1540)),
-    "0.3": (0.3, flume(0.09, 2.0, 0.015, 10.0, 4.0), 0.05, pytest.mark.long(1030)),
+    "0.04": (0.04, flume(0.012, 4.0, 0.015, 14.0, 3.0) + NON_BREAKING, 0.01, pytest.mark.long(850)),
+    "0.3": (0.3, flume(0.09, 2.0, 0.015, 10.0, 4.0), 0.05, pytest.mark.long(550)),
     "0.3-d30-tensile": (0.3, flume(0.09, 2.0, 0.01, 10.0, 6.0) + TENSILE, 0.05, pytest.mark.beyond_ci(1400)),
 }
 
