@@ -57,8 +57,8 @@ NON_BREAKING = WALL_FUNCTION + ("solver.sph.coef_sound=7",)
 # The breaking wave with its swash held together (Monaghan's artificial pressure, docs/validation.md):
 # R/d 0.405 (-25.5 %) at d/dp = 20 in the CI flume, 0.491 (-9.5 %) at d/dp = 30 (1,368 s on two
 # threads); the d/dp-30 test runs on the 6 m beach of the d/dp-30 rows without the correction. At
-# d/dp = 25, which CI could carry (1,136-1,153 s on one thread), the 4 m and 6 m beaches read 0.455
-# (-16.3 %) and 0.637 (+17.3 %): neither is within 15 %, so it is not a CI test.
+# d/dp = 25 (1,136-1,153 s on one thread, twice the d/dp-20 run) the 4 m and 6 m beaches read 0.455
+# (-16.3 %) and 0.637 (+17.3 %): neither is within 15 %.
 TENSILE = ("solver.sph.tensile_correction=0.2",)
 
 # id: (H/d, overrides, half width of the H/d window for the reference fit, marks)
