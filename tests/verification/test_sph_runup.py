@@ -51,7 +51,8 @@ WALL_FUNCTION = ("solver.sph.boundary=mdbc", "solver.sph.wall_function=true")
 # c0 = 10 sqrt(g d) = 17.2 m/s is 21 times this wave's fastest water, the shoreline at up to
 # 0.83 m/s. At 7 sqrt(g d) (12.0 m/s, 14 times it; the bed's still water 2 % over rho0 instead of
 # 1 %) the run takes 1.41 times fewer steps: R/d 0.149 (-4.6 %), 833 s on one thread beside
-# another run; on the beach to x = 4 m 0.152 (-2.8 %) (docs/validation.md).
+# another run; on the beach to x = 4 m 0.152 (-2.8 %) (docs/validation.md). The test's run ends at
+# 13.5 s, 0.68 s after that 14 s run's maximum (12.82 s).
 NON_BREAKING = WALL_FUNCTION + ("solver.sph.coef_sound=7",)
 
 # The breaking wave with its swash held together (Monaghan's artificial pressure, docs/validation.md):
@@ -63,7 +64,7 @@ TENSILE = ("solver.sph.tensile_correction=0.2",)
 
 # id: (H/d, overrides, half width of the H/d window for the reference fit, marks)
 RUNS = {
-    "0.04": (0.04, flume(0.012, 4.0, 0.015, 14.0, 3.0) + NON_BREAKING, 0.01, pytest.mark.long(850)),
+    "0.04": (0.04, flume(0.012, 4.0, 0.015, 13.5, 3.0) + NON_BREAKING, 0.01, pytest.mark.long(850)),
     "0.3": (0.3, flume(0.09, 2.0, 0.015, 10.0, 4.0), 0.05, pytest.mark.long(550)),
     "0.3-d30-tensile": (0.3, flume(0.09, 2.0, 0.01, 10.0, 6.0) + TENSILE, 0.05, pytest.mark.beyond_ci(1400)),
 }
