@@ -252,6 +252,8 @@ class DensityDiffusion(Strict):
 class SPHOptions(Strict):
     kernel: Literal["wendland", "cubic"] = Field("wendland", description="smoothing kernel")
     integrator: Literal["symplectic", "verlet"] = Field("symplectic", description="time integrator")
+    verlet_steps: int = Field(20, ge=1, description="verlet: an Euler step every this many steps, which damps "
+                              "the leapfrog's odd-even mode (DualSPHysics' VerletSteps) [steps]")
     cfl: PositiveFloat = Field(0.2, le=1.0, description="Courant number of the variable time step [1]")
     coef_sound: PositiveFloat = Field(10.0, description="c0 = coef_sound * sqrt(g h_max) [1]")
     sound_speed: PositiveFloat | None = Field(None, description="c0 given directly [m s-1] (overrides coef_sound)")

@@ -97,7 +97,8 @@ class SPHRun:
                                                    own_pressure=o.mdbc_own_pressure)
         self.integrator = make_integrator(o.integrator, self.evaluator, h=self.h, c0=self.c0, rho0=scene.rho0,
                                           cfl=o.cfl, move_boundary=self._move if self.motion else None,
-                                          shepard_every=o.shepard_every)
+                                          shepard_every=o.shepard_every,
+                                          **({"recouple": o.verlet_steps} if o.integrator == "verlet" else {}))
         extra = {"id": np.arange(len(parts.pos)), "tag": parts.tag}
         if o.boundary == "mdbc":
             extra["ghost"] = parts.ghost

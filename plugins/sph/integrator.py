@@ -8,7 +8,7 @@ Pieces:
 * ``ForceEvaluator``: one "force evaluation" = wrap periodic positions, rebuild the cell list,
   reorder the state by cell, (optionally) Shepard-filter the density, Tait pressure, rates.
   It counts ``evaluations`` and ``particle_evaluations`` (sum of N over evaluations).
-* ``Symplectic`` (2 evaluations per step) and ``Verlet`` (1 per step, recoupling every 50):
+* ``Symplectic`` (2 evaluations per step) and ``Verlet`` (1 per step, recoupling every 20):
   ``integrator.step(state) -> dt used``.
 
 Counting (benchmarks, issue 3): one force evaluation of one particle is one particle-step, for
@@ -362,7 +362,7 @@ class Verlet(_Integrator):
 
     evaluations_per_step = 1
 
-    def __init__(self, *args, recouple: int = 50, **kw):
+    def __init__(self, *args, recouple: int = 20, **kw):
         super().__init__(*args, **kw)
         self.recouple = int(recouple)
 

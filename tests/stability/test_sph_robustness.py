@@ -37,12 +37,20 @@ def make_run(tmp, sets, resume=False, stop_at=None):
 SETS = ["resolution.dp=0.02", "time.end=0.1", "time.output_interval=0.01"]
 
 
-def test_resume_matches_uninterrupted_run(tmp_path):
-    full = make_run(tmp_path / "a", SETS).run()
-    first = make_run(tmp_path / "b", SETS, stop_at=0.045).run()
+# Verlet keeps a history (v^{n-1}, rho^{n-1}) and recouples on the step count: both must survive the
+# checkpoint. verlet_steps 7 puts recouplings on both sides of the interruption.
+@pytest.mark.parametrize("scheme", [[], ["solver.sph.integrator=verlet", "solver.sph.verlet_steps=7"]],
+                         ids=["symplectic", "verlet"])
+def test_resume_matches_uninterrupted_run(scheme, tmp_path):
+    sets = SETS + scheme
+    run = make_run(tmp_path / "a", sets)
+    if scheme:
+        assert run.integrator.recouple == 7
+    full = run.run()
+    first = make_run(tmp_path / "b", sets, stop_at=0.045).run()
     assert first.attrs["status"] == "interrupted"
     assert (tmp_path / "b" / "checkpoint" / "sph_state.npz").is_file()
-    resumed = make_run(tmp_path / "b", SETS, resume=True).run()
+    resumed = make_run(tmp_path / "b", sets, resume=True).run()
     assert resumed.attrs["status"] == "completed"
     np.testing.assert_array_equal(resumed.time.values, full.time.values)
     # same arithmetic in the same order: identical to round-off (here: bit for bit)

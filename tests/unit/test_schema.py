@@ -102,6 +102,11 @@ def test_tensile_correction_is_checked():
     assert problems(mutate("solver", {"sph": {"tensile_correction": -0.2}}))[0][0] == "solver.sph.tensile_correction"
 
 
+def test_verlet_steps_is_checked():
+    assert problems(mutate("solver", {"sph": {"integrator": "verlet", "verlet_steps": 0}}))[0][0] == \
+        "solver.sph.verlet_steps"
+
+
 def test_water_outside_tank():
     probs = problems(mutate("water.0.block.max", [2.5, 0.5]))
     assert probs[0][0] == "water.0.block" and "outside the tank" in probs[0][1]
