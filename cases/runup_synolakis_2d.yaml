@@ -28,8 +28,10 @@
 #   The bed's shear decides where the thin swash stops: the non-breaking wave needs mDBC with the
 #   smooth-wall law of the wall, --set solver.sph.boundary=mdbc --set solver.sph.wall_function=true
 #   (R/d within 8 % at d/dp 20; the default DBC with alpha's shear at the wall: -67 %; CI's test adds
-#   --set solver.sph.coef_sound=7, 1.41 times fewer steps, R/d -4.6 %); the breaking
-#   wave overshoots with it (docs/validation.md). The bed's boundary particles follow the slope (a
+#   --set solver.sph.coef_sound=7 --set solver.sph.integrator=verlet, 2.2 times faster, R/d -2.4 %);
+#   the breaking wave overshoots with it (docs/validation.md). The breaking wave's CI test: d/dp 30
+#   (dp 0.01), --set solver.sph.tensile_correction=0.2 --set solver.sph.integrator=verlet, R/d -6.5 %
+#   on its beach, one draw from about +-20 % over beach lengths. The bed's boundary particles follow the slope (a
 #   lattice staircase of dp steps every 19.85 dp held the swash on its treads and gave R/d = 0.20
 #   instead of ~0.55 at H/d = 0.3).
 #

@@ -8,11 +8,14 @@ along the slope: R = (max_t x_s - x_ref) / 19.85, x_ref the still water's shorel
 the wave reaches it (see ``runup``). The reference is Lab_runup.txt's R/d at the run's H/d, by a
 straight line fitted to the measurements within +-0.01 (non-breaking) or +-0.05 (breaking) of it:
 the measurements scatter by about 10 % between repeated and neighbouring runs. Tolerance 15 % (the
-issue's). In CI: the non-breaking wave H/d = 0.04 at d/dp = 20 with mDBC, the wall function and a
-sound speed of 7 sqrt(g d) (see NON_BREAKING), which passes; and the breaking wave H/d = 0.3 at
-d/dp = 20, DBC, whose run-up is outside the tolerance and checked as an expected failure, its
-stability strictly. The breaking wave at d/dp = 30 with its swash held together (TENSILE) passes,
-but runs only with TSUNAMICASE_BEYOND_CI=1.
+issue's). In CI, both with the Verlet integrator (one force evaluation a step, half the symplectic
+scheme's; solver.sph.verlet_steps): the non-breaking wave H/d = 0.04 at d/dp = 20 with mDBC, the
+wall function and a sound speed of 7 sqrt(g d) (NON_BREAKING), and the breaking wave H/d = 0.3 at
+d/dp = 30 with its swash held together (TENSILE) on the 6 m beach. Both pass. The breaking run-up
+is one draw from a spread wider than the tolerance: the same run on beaches ending at 7 m and 4 m
+reads +20.8 % and at least +29 % (see BREAKING). With TSUNAMICASE_BEYOND_CI=1: the breaking wave
+with the symplectic scheme at d/dp = 30 (passes) and at d/dp = 20 with DBC alone (a strict
+expected failure, +16.4 %).
 """
 
 from __future__ import annotations
@@ -41,32 +44,50 @@ def flume(height: float, flat: float, dp: float, end: float, x_end: float) -> tu
 # (docs/validation.md, "The walls' shear"). With the formulation's default shear (alpha's, between
 # fluid and boundary particles) the film stops at R/d 0.052 with DBC (-67 %) and 0.078 with mDBC
 # (-50 %); at d/dp = 40 DBC reaches 0.078 (6,821 s). With the wall function, 0.169 (+8.1 %) at
-# d/dp = 20; but that is a 1,539 s run, which with the breaking one (544 s in CI) does not fit CI's
-# 30 minutes on 2 cores. Cheaper flumes were tried: the paddle 2.5 m before the toe (1,067 s)
+# d/dp = 20; but that is a 1,539 s run, which with the breaking one (then 544 s in CI) did not fit
+# CI's 30 minutes on 2 cores. Cheaper flumes were tried: the paddle 2.5 m before the toe (1,067 s)
 # brings the wave to the toe 12 % high (13.4 mm), and R/d 0.147 is -16 % for that wave's H/d;
 # d/dp = 15 (699 s) lets a particle out of the tank at 6.5-7.8 s.
 WALL_FUNCTION = ("solver.sph.boundary=mdbc", "solver.sph.wall_function=true")
 
-# What CI affords: the time step is bound by the sound speed (dt = 0.2 h / c0), and the case's
-# c0 = 10 sqrt(g d) = 17.2 m/s is 21 times this wave's fastest water, the shoreline at up to
-# 0.83 m/s. At 7 sqrt(g d) (12.0 m/s, 14 times it; the bed's still water 2 % over rho0 instead of
+# What CI affords (with the symplectic scheme; Verlet, below, halves it again): the time step is
+# bound by the sound speed (dt = 0.2 h / c0), and the case's c0 = 10 sqrt(g d) = 17.2 m/s is 21
+# times this wave's fastest water, the shoreline at up to 0.83 m/s. At 7 sqrt(g d) (12.0 m/s, 14 times it; the bed's still water 2 % over rho0 instead of
 # 1 %) the run takes 1.41 times fewer steps: R/d 0.149 (-4.6 %), 833 s on one thread beside
 # another run; on the beach to x = 4 m 0.152 (-2.8 %) (docs/validation.md). The test's run ends at
 # 13.5 s, 0.68 s after that 14 s run's maximum (12.82 s).
 NON_BREAKING = WALL_FUNCTION + ("solver.sph.coef_sound=7",)
 
 # The breaking wave with its swash held together (Monaghan's artificial pressure, docs/validation.md):
-# R/d 0.405 (-25.5 %) at d/dp = 20 in the CI flume, 0.491 (-9.5 %) at d/dp = 30 (1,368 s on two
+# R/d 0.405 (-25.5 %) at d/dp = 20 in the d/dp-20 flume, 0.491 (-9.5 %) at d/dp = 30 (1,368 s on two
 # threads); the d/dp-30 test runs on the 6 m beach of the d/dp-30 rows without the correction. At
 # d/dp = 25 (1,136-1,153 s on one thread, twice the d/dp-20 run) the 4 m and 6 m beaches read 0.455
-# (-16.3 %) and 0.637 (+17.3 %): neither is within 15 %.
+# (-16.3 %) and 0.637 (+17.3 %): neither is within 15 %. With the symplectic scheme these d/dp-30 runs
+# cost about twice what CI has left for the breaking wave; with Verlet (below) they fit.
 TENSILE = ("solver.sph.tensile_correction=0.2",)
+
+# The Verlet scheme at its default recoupling (every 20 steps; every 50 diverges on this flume,
+# docs/sph_numerics.md). The non-breaking run with it: R/d 0.153 (-2.4 %) in 379 s on one thread
+# beside another run, 32,897 steps, against 0.149 (-4.6 %) in 833 s and 34,485 steps with the
+# symplectic scheme (two evaluations a step); the density deviation at most 2.55 %.
+VERLET = ("solver.sph.integrator=verlet",)
+
+# The breaking wave at d/dp = 30 with the correction and Verlet, on the beyond-CI test's 6 m beach:
+# R/d 0.508 (-6.5 %) at 8.84 s, 681 s on one thread beside another run, 53,559 steps; the symplectic
+# scheme read 0.583 (+7.4 %) there. On other beaches (the bed particles' phase along the slope
+# changes with its length) Verlet reads 0.656 (+20.8 %) ending at 7 m, and at 4 m the tongue reached
+# the end wall (3.97 m at 7.78 s; R/d at least 0.701, +29 %). The same bore, 0.0908-0.0909 m at the
+# toe, sends its swash up the beach at 1.5 to 2.1 m/s (x_s from 6.0 to 6.2 s): where a broken bore's swash
+# stops is chaotic at this resolution. The 6 m beach stays the test's as it was chosen before any
+# of these ran; docs/validation.md has the spread.
+BREAKING = TENSILE + VERLET
 
 # id: (H/d, overrides, half width of the H/d window for the reference fit, marks)
 RUNS = {
-    "0.04": (0.04, flume(0.012, 4.0, 0.015, 13.5, 3.0) + NON_BREAKING, 0.01, pytest.mark.long(850)),
-    "0.3": (0.3, flume(0.09, 2.0, 0.015, 10.0, 4.0), 0.05, pytest.mark.long(550)),
+    "0.04": (0.04, flume(0.012, 4.0, 0.015, 13.5, 3.0) + NON_BREAKING + VERLET, 0.01, pytest.mark.long(400)),
+    "0.3": (0.3, flume(0.09, 2.0, 0.01, 10.0, 6.0) + BREAKING, 0.05, pytest.mark.long(700)),
     "0.3-d30-tensile": (0.3, flume(0.09, 2.0, 0.01, 10.0, 6.0) + TENSILE, 0.05, pytest.mark.beyond_ci(1400)),
+    "0.3-d20": (0.3, flume(0.09, 2.0, 0.015, 10.0, 4.0), 0.05, pytest.mark.beyond_ci(550)),
 }
 
 
@@ -111,7 +132,7 @@ def lab_runup(data_dir, hd: float, half_width: float) -> float:
 # pressure 1.8-2 dp over the bed, gliding up the last 2.7 m at g sin(beta). With Monaghan's
 # artificial pressure (solver.sph.tensile_correction=0.2) the swash holds together and R/d is 0.405
 # (-25.5 %; 0.390 and 0.431 on the 6 and 7 m beaches).
-RUNUP_OUT_OF_TOLERANCE = {"0.3": "breaking run-up R/d +16 % at d/dp = 20 (limit 15 %): docs/validation.md"}
+RUNUP_OUT_OF_TOLERANCE = {"0.3-d20": "breaking run-up R/d +16 % at d/dp = 20 (limit 15 %): docs/validation.md"}
 
 
 @pytest.mark.parametrize("run", [pytest.param(k, marks=RUNS[k][3]) for k in RUNS])
@@ -120,8 +141,8 @@ def test_runup_against_synolakis(run, data_dir, tmp_path):
     code, ds = run_cached("runup_synolakis_2d.yaml", sets, str(tmp_path))
     assert code == 0
     # the run stayed physical: no particle left the tank or passed a wall at any output, the mass
-    # stayed, the density stayed bounded (measured: n_outside 0 throughout, deviation at most 4.1 %
-    # breaking, 1.3 % non-breaking)
+    # stayed, the density stayed bounded (measured: n_outside 0 throughout, deviation at most 3.4 %
+    # breaking in CI, 4.1 % at d/dp 20, 2.6 % non-breaking)
     assert int(ds.n_outside.max()) == 0
     assert int(ds.n_through_walls.max()) == 0
     assert float(ds.mass[-1]) == float(ds.mass[0])
