@@ -61,7 +61,7 @@ def solver(width, height, dp, *, scheme="symplectic", coef_h=1.0, alpha=0.01,
 # Verlet's leapfrog density update (rho^{n+1} = rho^{n-1} + 2 dt D^n) amplifies the dissipative
 # delta-SPH term between recouplings: with Fourtakas diffusion and recoupling every 50 steps this
 # column blew up at t = 0.18 s (measured); without diffusion, or recoupling every 10 to 40, it stays
-# to 0.6 s. The default recouples every 20 (Verlet's own default, and solver.sph.verlet_steps').
+# to 0.6 s. Verlet's default (and solver.sph.verlet_steps') is every 20.
 @pytest.mark.parametrize("scheme,t_end,kw", [
     ("symplectic", 0.5, dict(diffusion="fourtakas")),
     ("verlet", 0.3, dict(diffusion=None, recouple=50)),

@@ -52,18 +52,19 @@ WALL_FUNCTION = ("solver.sph.boundary=mdbc", "solver.sph.wall_function=true")
 
 # What CI affords (with the symplectic scheme; Verlet, below, halves it again): the time step is
 # bound by the sound speed (dt = 0.2 h / c0), and the case's c0 = 10 sqrt(g d) = 17.2 m/s is 21
-# times this wave's fastest water, the shoreline at up to 0.83 m/s. At 7 sqrt(g d) (12.0 m/s, 14 times it; the bed's still water 2 % over rho0 instead of
-# 1 %) the run takes 1.41 times fewer steps: R/d 0.149 (-4.6 %), 833 s on one thread beside
-# another run; on the beach to x = 4 m 0.152 (-2.8 %) (docs/validation.md). The test's run ends at
-# 13.5 s, 0.68 s after that 14 s run's maximum (12.82 s).
+# times this wave's fastest water, the shoreline at up to 0.83 m/s. At 7 sqrt(g d) (12.0 m/s, 14
+# times it; the bed's still water 2 % over rho0 instead of 1 %) the run takes 1.41 times fewer
+# steps: R/d 0.149 (-4.6 %), 833 s on one thread beside another run; on the beach to x = 4 m 0.152
+# (-2.8 %) (docs/validation.md). The test's run ends at 13.5 s, 0.68 s after that 14 s run's maximum
+# (12.82 s).
 NON_BREAKING = WALL_FUNCTION + ("solver.sph.coef_sound=7",)
 
 # The breaking wave with its swash held together (Monaghan's artificial pressure, docs/validation.md):
 # R/d 0.405 (-25.5 %) at d/dp = 20 in the d/dp-20 flume, 0.491 (-9.5 %) at d/dp = 30 (1,368 s on two
 # threads); the d/dp-30 test runs on the 6 m beach of the d/dp-30 rows without the correction. At
 # d/dp = 25 (1,136-1,153 s on one thread, twice the d/dp-20 run) the 4 m and 6 m beaches read 0.455
-# (-16.3 %) and 0.637 (+17.3 %): neither is within 15 %. With the symplectic scheme these d/dp-30 runs
-# cost about twice what CI has left for the breaking wave; with Verlet (below) they fit.
+# (-16.3 %) and 0.637 (+17.3 %): neither is within 15 %. With the symplectic scheme the d/dp-30
+# runs cost about twice what CI has left for the breaking wave; with Verlet (below) they fit.
 TENSILE = ("solver.sph.tensile_correction=0.2",)
 
 # The Verlet scheme at its default recoupling (every 20 steps; every 50 diverges on this flume,
@@ -77,8 +78,8 @@ VERLET = ("solver.sph.integrator=verlet",)
 # scheme read 0.583 (+7.4 %) there. On other beaches (the bed particles' phase along the slope
 # changes with its length) Verlet reads 0.656 (+20.8 %) ending at 7 m, and at 4 m the tongue reached
 # the end wall (3.97 m at 7.78 s; R/d at least 0.701, +29 %). The same bore, 0.0908-0.0909 m at the
-# toe, sends its swash up the beach at 1.5 to 2.1 m/s (x_s from 6.0 to 6.2 s): where a broken bore's swash
-# stops is chaotic at this resolution. The 6 m beach stays the test's as it was chosen before any
+# toe, sends its swash up the beach at 1.5 to 2.1 m/s (x_s from 6.0 to 6.2 s): where a broken
+# bore's swash stops is chaotic at this resolution. The 6 m beach stays the test's as it was chosen before any
 # of these ran; docs/validation.md has the spread.
 BREAKING = TENSILE + VERLET
 
