@@ -12,10 +12,10 @@ issue's). In CI, both with the Verlet integrator (one force evaluation a step, h
 scheme's; solver.sph.verlet_steps): the non-breaking wave H/d = 0.04 at d/dp = 20 with mDBC, the
 wall function and a sound speed of 7 sqrt(g d) (NON_BREAKING), and the breaking wave H/d = 0.3 at
 d/dp = 30 with its swash held together (TENSILE) on the 6 m beach. Both pass. The breaking run-up
-is one draw from a spread wider than the tolerance: the same run on beaches ending at 7 m and 4 m
-reads +20.8 % and at least +29 % (see BREAKING). With TSUNAMICASE_BEYOND_CI=1: the breaking wave
-with the symplectic scheme at d/dp = 30 (passes) and at d/dp = 20 with DBC alone (a strict
-expected failure, +16.4 %).
+is one favourable draw from a spread wider than the tolerance: the same run on beaches ending at
+4, 5, 7 and 8 m reads at least +29 %, +34.1 %, +20.8 % and -0.6 % (see BREAKING). With
+TSUNAMICASE_BEYOND_CI=1: the breaking wave with the symplectic scheme at d/dp = 30 (passes) and at
+d/dp = 20 with DBC alone (a strict expected failure, +16.4 %).
 """
 
 from __future__ import annotations
@@ -76,11 +76,13 @@ VERLET = ("solver.sph.integrator=verlet",)
 # The breaking wave at d/dp = 30 with the correction and Verlet, on the beyond-CI test's 6 m beach:
 # R/d 0.508 (-6.5 %) at 8.84 s, 681 s on one thread beside another run, 53,559 steps; the symplectic
 # scheme read 0.583 (+7.4 %) there. On other beaches (the bed particles' phase along the slope
-# changes with its length) Verlet reads 0.656 (+20.8 %) ending at 7 m, and at 4 m the tongue reached
-# the end wall (3.97 m at 7.78 s; R/d at least 0.701, +29 %). The same bore, 0.0908-0.0909 m at the
-# toe, sends its swash up the beach at 1.5 to 2.1 m/s (x_s from 6.0 to 6.2 s): where a broken
-# bore's swash stops is chaotic at this resolution. The 6 m beach stays the test's as it was chosen before any
-# of these ran; docs/validation.md has the spread.
+# changes with its length) Verlet reads 0.728 (+34.1 %) ending at 5 m, 0.656 (+20.8 %) at 7 m and
+# 0.540 (-0.6 %, but a 5.3 % density deviation in one output) at 8 m, and at 4 m the tongue reached
+# the end wall (3.97 m at 7.78 s; R/d at least 0.701, +29 %): a mean of at least 0.627 (+15.4 %)
+# over the five. The same bore, 0.0908-0.0910 m at the toe, sends its swash up the beach at 1.3 to
+# 2.1 m/s (x_s from 6.0 to 6.2 s): where a broken bore's swash stops is chaotic at this resolution.
+# This test is one favourable draw. The 6 m beach stays the test's as it was chosen before any of
+# these ran; docs/validation.md has the spread.
 BREAKING = TENSILE + VERLET
 
 # id: (H/d, overrides, half width of the H/d window for the reference fit, marks)
