@@ -139,6 +139,13 @@ def test_symplectic_dt_follows_dualsphysics_rule():
     assert integ.step(st) == nxt
 
 
+def test_verlet_default_recoupling_is_the_case_default():
+    # the integrator's own default and solver.sph.verlet_steps' are one number (20, see above)
+    from tsunamicase.schema import SPHOptions
+    grid, ev, integ, h, c0 = solver(0.2, 0.1, 0.01, scheme="verlet")
+    assert integ.recouple == SPHOptions().verlet_steps == 20
+
+
 def test_verlet_recouples():
     W, H, dp = 0.2, 0.1, 0.01
     st = hydrostatic_state(W, H, dp, 10.0 * math.sqrt(G * H))
