@@ -15,7 +15,8 @@ d/dp = 30 with its swash held together (TENSILE) on the 6 m beach. Both pass. Th
 is one favourable draw from a spread wider than the tolerance: the same run on beaches ending at
 4, 5, 7 and 8 m reads at least +29 %, +34.1 %, +20.8 % and -0.6 % (see BREAKING). Nor is it a
 converged one: at d/dp = 40 the same formulation overshoots by 39 % and 52 % (6 m and 5 m beaches).
-The symplectic scheme's d/dp = 30 mean over four beaches is +4.7 %, but it costs twice as much. With
+The symplectic scheme's d/dp = 30 mean over four beaches is +4.7 %, but it costs twice as much, and
+at d/dp = 40 it overshoots too, by 24.5 % and 18.6 % on the same two beaches. With
 TSUNAMICASE_BEYOND_CI=1: the breaking wave with the symplectic scheme at d/dp = 30 (passes) and at
 d/dp = 20 with DBC alone (a strict expected failure, +16.4 %).
 """
@@ -89,7 +90,9 @@ VERLET = ("solver.sph.integrator=verlet",)
 # (+39.2 %, a 5.9 % density deviation) and 0.827 (+52.3 %), the swash leaving the shoreline at
 # 1.78 and 1.95 m/s (docs/validation.md, "Finer: d/dp 40"). The symplectic scheme at d/dp = 30 on the
 # 5 m and 7 m beaches reads 0.657 (+20.9 %) and 0.542 (-0.3 %) (3,047-3,115 s on that machine); its mean over
-# four beaches is 0.568 (+4.7 %), Verlet's on the same four at least 0.648.
+# four beaches is 0.568 (+4.7 %), Verlet's on the same four at least 0.648. At d/dp = 40 the symplectic
+# scheme reads 0.676 (+24.5 %) and 0.644 (+18.6 %) on the 6 m and 5 m beaches (5,104-5,130 s on one
+# thread): the breaking run-up rises with resolution through the measurement whichever the integrator.
 BREAKING = TENSILE + VERLET
 
 # id: (H/d, overrides, half width of the H/d window for the reference fit, marks)
