@@ -32,7 +32,7 @@
 #   the breaking wave overshoots with it (docs/validation.md). The breaking wave's CI test: d/dp 30
 #   (dp 0.01), --set solver.sph.tensile_correction=0.2 --set solver.sph.integrator=verlet, R/d -6.5 %
 #   on its beach, one draw from about +-20 % over beach lengths; at d/dp 40 the same run overshoots
-#   by 39-52 %, and 19-25 % with the symplectic scheme (docs/validation.md: no converged agreement).
+#   by 39-52 %, and 19-31 % with the symplectic scheme (docs/validation.md: no converged agreement).
 #   The bed's boundary particles follow the slope (a lattice staircase of dp steps every 19.85 dp
 #   held the swash on its treads and gave R/d = 0.20 instead of ~0.55 at H/d = 0.3).
 #

@@ -16,7 +16,7 @@ is one favourable draw from a spread wider than the tolerance: the same run on b
 4, 5, 7 and 8 m reads at least +29 %, +34.1 %, +20.8 % and -0.6 % (see BREAKING). Nor is it a
 converged one: at d/dp = 40 the same formulation overshoots by 39 % and 52 % (6 m and 5 m beaches).
 The symplectic scheme's d/dp = 30 mean over four beaches is +4.7 %, but it costs twice as much, and
-at d/dp = 40 it overshoots too, by 24.5 % and 18.6 % on the same two beaches. With
+at d/dp = 40 it overshoots too, by 18.6-31.1 % on the 5, 6 and 7 m beaches. With
 TSUNAMICASE_BEYOND_CI=1: the breaking wave with the symplectic scheme at d/dp = 30 (passes) and at
 d/dp = 20 with DBC alone (a strict expected failure, +16.4 %).
 """
@@ -91,8 +91,9 @@ VERLET = ("solver.sph.integrator=verlet",)
 # 1.78 and 1.95 m/s (docs/validation.md, "Finer: d/dp 40"). The symplectic scheme at d/dp = 30 on the
 # 5 m and 7 m beaches reads 0.657 (+20.9 %) and 0.542 (-0.3 %) (3,047-3,115 s on that machine); its mean over
 # four beaches is 0.568 (+4.7 %), Verlet's on the same four at least 0.648. At d/dp = 40 the symplectic
-# scheme reads 0.676 (+24.5 %) and 0.644 (+18.6 %) on the 6 m and 5 m beaches (5,104-5,130 s on one
-# thread): the breaking run-up rises with resolution through the measurement whichever the integrator.
+# scheme reads 0.676 (+24.5 %), 0.644 (+18.6 %) and 0.712 (+31.1 %) on the 6, 5 and 7 m beaches
+# (5,104-5,130 s on one thread): the breaking run-up rises with resolution through the measurement
+# whichever the integrator.
 BREAKING = TENSILE + VERLET
 
 # id: (H/d, overrides, half width of the H/d window for the reference fit, marks)
