@@ -92,7 +92,7 @@ VERLET = ("solver.sph.integrator=verlet",)
 # 5 m and 7 m beaches reads 0.657 (+20.9 %) and 0.542 (-0.3 %) (3,047-3,115 s on that machine); its mean over
 # four beaches is 0.568 (+4.7 %), Verlet's on the same four at least 0.648. At d/dp = 40 the symplectic
 # scheme reads 0.676 (+24.5 %), 0.644 (+18.6 %) and 0.712 (+31.1 %) on the 6, 5 and 7 m beaches
-# (5,104-5,130 s on one thread): the breaking run-up rises with resolution through the measurement
+# (5,104-5,130 s on one thread, 2,350 s on two): the breaking run-up rises with resolution through the measurement
 # whichever the integrator.
 BREAKING = TENSILE + VERLET
 
