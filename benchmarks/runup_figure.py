@@ -30,13 +30,14 @@ from matplotlib.figure import Figure
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
-from tests.verification.test_sph_runup import D, SLOPE, lab_runup, runup  # noqa: E402
+from tests.verification.test_sph_runup import D, RUNS, SLOPE, lab_runup, runup  # noqa: E402
 from tsunamicase.caseio import load_text  # noqa: E402
 from tsunamicase.results import read_dataset  # noqa: E402
 
 DATA = ROOT.parent / "shared" / "data"
-HD = 0.3
+HD, _, HALF_WIDTH, _ = RUNS["0.3"]  # the CI breaking test's H/d and its reference fit's window
 MARK = {"symplectic": "o", "verlet": "s"}
+SHIFT = {"symplectic": -0.4, "verlet": 0.4}  # d/dp offsets that keep the two integrators' markers apart
 
 
 def run_row(run: Path) -> dict:
@@ -54,6 +55,14 @@ def table_rows(path: Path) -> list[dict]:
                  "R_d": float(r["R_d"]), "lower_bound": r["lower_bound"] == "1"} for r in csv.DictReader(f)]
 
 
+def by_resolution(rows: list[dict]) -> dict[tuple[str, float], list[float]]:
+    """R/d of the runs at each (integrator, d/dp)."""
+    out: dict[tuple[str, float], list[float]] = {}
+    for r in rows:
+        out.setdefault((r["integrator"], r["d_dp"]), []).append(r["R_d"])
+    return dict(sorted(out.items()))
+
+
 def figure(rows: list[dict], runs: list[dict], ref: float, out: Path) -> None:
     fig = Figure(figsize=(11, 4.2))
     FigureCanvasAgg(fig)
@@ -61,19 +70,18 @@ def figure(rows: list[dict], runs: list[dict], ref: float, out: Path) -> None:
     for a in (ax, bx):
         a.axhspan(0.85 * ref, 1.15 * ref, color="0.88", label="fit ± 15 %")
         a.axhline(ref, color="k", lw=1.2, label=f"Synolakis (1987), fit at H/d {HD}: {ref:.3f}")
-    for integ, shift in (("symplectic", -0.4), ("verlet", 0.4)):
+    for integ in MARK:
         sel = [r for r in rows + runs if r["integrator"] == integ]
         if not sel:
             continue
-        x = np.array([r["d_dp"] for r in sel]) + shift
+        x = np.array([r["d_dp"] for r in sel]) + SHIFT[integ]
         y = np.array([r["R_d"] for r in sel])
         bound = np.array([r["lower_bound"] for r in sel])
         line, = ax.plot(x[~bound], y[~bound], MARK[integ], mfc="none", label=f"SPH, {integ} (one run a beach)")
         if bound.any():
             ax.plot(x[bound], y[bound], "^", color=line.get_color(), label=f"SPH, {integ}: at least (end wall)")
-        for q in sorted(set(np.round(x, 3))):
-            m = np.isclose(x, q)
-            ax.plot(q, y[m].mean(), MARK[integ], color="k", ms=4)
+    for (integ, q), y in by_resolution(rows + runs).items():
+        ax.plot(q + SHIFT[integ], np.mean(y), MARK[integ], color="k", ms=4)
     ax.set_xlabel("d / dp")
     ax.set_ylabel("R / d")
     ax.set_title("breaking run-up, H/d 0.3: runs and their means (black)", fontsize=9)
@@ -101,16 +109,14 @@ def main() -> None:
     ap.add_argument("--table", type=Path, help="CSV of measured runs whose directories are gone")
     ap.add_argument("--figure", type=Path)
     a = ap.parse_args()
-    ref = lab_runup(DATA, HD, 0.05)
+    ref = lab_runup(DATA, HD, HALF_WIDTH)
     runs = [run_row(r) for r in a.runs]
     for r in runs:
         print(f"{r['run']}: d/dp {r['d_dp']:.0f} {r['integrator']} beach to {r['beach_end_m']:g} m: "
               f"R/d {r['R_d']:.3f} ({r['R_d'] / ref - 1:+.1%}) at t = {r['t_max']:.2f} s")
     rows = table_rows(a.table) if a.table else []
-    for integ in MARK:
-        for q in sorted({r["d_dp"] for r in rows + runs if r["integrator"] == integ}):
-            y = [r["R_d"] for r in rows + runs if r["integrator"] == integ and r["d_dp"] == q]
-            print(f"{integ} d/dp {q:.0f}: {len(y)} runs, mean R/d {np.mean(y):.3f} ({np.mean(y) / ref - 1:+.1%})")
+    for (integ, q), y in by_resolution(rows + runs).items():
+        print(f"{integ} d/dp {q:.0f}: {len(y)} runs, mean R/d {np.mean(y):.3f} ({np.mean(y) / ref - 1:+.1%})")
     if a.figure:
         figure(rows, runs, ref, a.figure)
         print("wrote", a.figure)
