@@ -4,6 +4,13 @@ Every factory captures its constants (dimension, h, coefficients, enabled terms)
 and returns ``numba.njit`` functions (float64, no fastmath, ``cache=False``). Per-particle
 arrays: positions/velocities (N, dim) float64 with dim 2 = (x, z) or 3 = (x, y, z), gravity
 along the last axis; scalars (N,) float64; ``kind`` (N,) integer, 0 fluid, 1 boundary.
+
+Where to look: the neighbour loop is ``gather.py`` (written once, used by every sum below); the
+rate equations are composed in ``rates.py`` from one factory per physical term:
+``continuity.py``, ``diffusion.py`` (delta-SPH variants by name), ``momentum.py`` (pressure
+gradient, artificial pressure), ``viscosity.py`` (artificial, laminar, SPS) and ``xsph.py``, with
+what a term is in ``terms.py``. Point sums: ``interpolate.py`` (probes, gauges), ``ghost.py``
+(mDBC's first-order ghost density), ``wall_shear.py`` (the wall function), ``shepard.py``.
 """
 import os as _os
 

@@ -30,7 +30,7 @@ import numba
 import numpy as np
 from numba import prange
 
-from .cells import make_point_search
+from .gather import make_gather
 from .smoothing import make_kernel
 from ._memo import memoize_factory
 
@@ -71,50 +71,49 @@ def solve_small(a, b):
 def make_ghost_density(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
                        periodic_axis: int | None = None, period: float | None = None, reach: int = 1):
     w_ker, f_ker = make_kernel(kernel_kind, dim, h)
-    point_cell, cell_segments, NSEG, separation = make_point_search(dim, periodic_axis, period, reach)
     THREE = dim == 3
     ZA = dim - 1
-    SUPP2 = (2.0 * float(h)) ** 2
     N = dim + 1
+
+    @numba.njit(cache=False, inline="always")
+    def solid(own, j, data):
+        return data[2][j] != 0
+
+    @numba.njit(cache=False, inline="always")
+    def moments(acc, own, j, dx, dy, dz, r2, data):
+        """acc = (a, b, d, grad): the system's matrix and right-hand side, and two scratch vectors."""
+        a, b, d, grad = acc
+        rho, mass, _ = data
+        r = math.sqrt(r2)
+        v = mass[j] / rho[j]
+        w = w_ker(r)
+        fr = f_ker(r)
+        d[0] = dx
+        d[ZA] = dz
+        if THREE:
+            d[1] = dy
+        for c in range(dim):
+            grad[c] = fr * d[c]
+        a[0, 0] += v * w
+        b[0] += mass[j] * w
+        for c in range(dim):
+            a[0, 1 + c] -= v * w * d[c]
+            a[1 + c, 0] += v * grad[c]
+            b[1 + c] += mass[j] * grad[c]
+            for e in range(dim):
+                a[1 + c, 1 + e] -= v * grad[c] * d[e]
+        return acc
+
+    moments_at = make_gather(moments, dim, h, periodic_axis, period, reach, skip=solid).fold_at
 
     @numba.njit(cache=False, parallel=True)
     def ghost_density(points, back, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell,
                       wet_limit, det_limit, rho_out, grad_out, order_out):
         for k in prange(points.shape[0]):
-            x = points[k, 0]
-            z = points[k, ZA]
-            y = points[k, 1] if THREE else 0.0
-            segs = np.empty((1, NSEG, 2), np.int64)
-            cell_segments(point_cell(points[k], lo, inv_cell, ncell), cell_start, cell_end, ncell, segs, 0)
             a = np.zeros((N, N))
             b = np.zeros(N)
-            d = np.empty(dim)
-            grad = np.empty(dim)
-            for s in range(NSEG):
-                for j in range(segs[0, s, 0], segs[0, s, 1]):
-                    if kind[j] != 0:
-                        continue
-                    dx, dy, dz, r2 = separation(x, y, z, pos, j)
-                    if r2 >= SUPP2:
-                        continue
-                    r = math.sqrt(r2)
-                    v = mass[j] / rho[j]
-                    w = w_ker(r)
-                    fr = f_ker(r)
-                    d[0] = dx
-                    d[ZA] = dz
-                    if THREE:
-                        d[1] = dy
-                    for c in range(dim):
-                        grad[c] = fr * d[c]
-                    a[0, 0] += v * w
-                    b[0] += mass[j] * w
-                    for c in range(dim):
-                        a[0, 1 + c] -= v * w * d[c]
-                        a[1 + c, 0] += v * grad[c]
-                        b[1 + c] += mass[j] * grad[c]
-                        for e in range(dim):
-                            a[1 + c, 1 + e] -= v * grad[c] * d[e]
+            moments_at(0, points[k], cell_start, cell_end, lo, inv_cell, ncell, pos,
+                       (a, b, np.empty(dim), np.empty(dim)), (rho, mass, kind))
             for c in range(dim):
                 grad_out[k, c] = 0.0
             shep = a[0, 0]

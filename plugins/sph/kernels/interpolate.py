@@ -39,7 +39,7 @@ import numba
 import numpy as np
 from numba import prange
 
-from .cells import make_point_search
+from .gather import make_gather
 from .smoothing import make_kernel
 from ._memo import memoize_factory
 
@@ -49,11 +49,8 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
                       periodic_axis: int | None = None, period: float | None = None,
                       reach: int = 1):
     w_ker, _ = make_kernel(kernel_kind, dim, h)
-    point_cell, cell_segments, NSEG, separation = make_point_search(dim, periodic_axis, period, reach)
     THREE = dim == 3
     ZA = dim - 1
-    SUPP2 = (2.0 * float(h)) ** 2
-
     REACH = int(reach)
     SUPP = 2.0 * float(h)
 
@@ -64,32 +61,35 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
                 raise ValueError("cell size x reach < 2h: build the interpolator with the "
                                  "grid's reach")
 
-    @numba.njit(cache=False)
-    def _gather(x, y, z, pos, vel, rho, press, mass, kind, segs, c, want_values, vacc, want_fluid, want_solid):
-        """Returns (S over the fluid, sum P W V over the fluid, S over the boundary particles); the
-        fluid sums only when ``want_fluid``, the boundary sum only when ``want_solid``; adds
-        sum v W V over the fluid into vacc when want_values."""
-        ksum = 0.0
-        psum = 0.0
-        ssum = 0.0
-        for s in range(segs.shape[1]):
-            for j in range(segs[c, s, 0], segs[c, s, 1]):
-                fluid_j = kind[j] == 0
-                if not (want_fluid if fluid_j else want_solid):
-                    continue
-                dx, dy, dz, r2 = separation(x, y, z, pos, j)
-                if r2 >= SUPP2:
-                    continue
-                wv = w_ker(math.sqrt(r2)) * mass[j] / rho[j]
-                if not fluid_j:
-                    ssum += wv
-                    continue
-                ksum += wv
-                if want_values:
-                    psum += press[j] * wv
-                    for d in range(vacc.shape[0]):
-                        vacc[d] += vel[j, d] * wv
-        return ksum, psum, ssum
+    @numba.njit(cache=False, inline="always")
+    def solid_unless_wanted(want_solid, j, a):
+        return a[4][j] != 0 and not want_solid
+
+    @numba.njit(cache=False, inline="always")
+    def sample_pair(acc, want_solid, j, dx, dy, dz, r2, a):
+        """acc = (S over the fluid, sum P W V over the fluid, S over the boundary, sum v W V over the fluid)."""
+        ksum, psum, ssum, v0, v1, v2 = acc
+        vel, rho, press, mass, kind = a
+        wv = w_ker(math.sqrt(r2)) * mass[j] / rho[j]
+        if kind[j] != 0:
+            return ksum, psum, ssum + wv, v0, v1, v2
+        v0 += vel[j, 0] * wv
+        v1 += vel[j, 1] * wv
+        if THREE:
+            v2 += vel[j, 2] * wv
+        return ksum + wv, psum + press[j] * wv, ssum, v0, v1, v2
+
+    @numba.njit(cache=False, inline="always")
+    def solid(own, j, a):
+        return a[2][j] != 0
+
+    @numba.njit(cache=False, inline="always")
+    def fluid_sum_pair(acc, own, j, dx, dy, dz, r2, a):
+        rho, mass, _ = a
+        return acc + w_ker(math.sqrt(r2)) * mass[j] / rho[j]
+
+    sample_at = make_gather(sample_pair, dim, h, periodic_axis, period, reach, skip=solid_unless_wanted).fold_at
+    fluid_sum_at = make_gather(fluid_sum_pair, dim, h, periodic_axis, period, reach, skip=solid).fold_at
 
     @numba.njit(cache=False, parallel=True)
     def sample_points(points, pos, vel, rho, press, mass, kind, cell_start, cell_end, lo, inv_cell, ncell,
@@ -97,22 +97,18 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
         _check_grid(inv_cell)
         want_solid = open_min < 1.0
         for k in prange(points.shape[0]):
-            x = points[k, 0]
-            z = points[k, ZA]
-            y = points[k, 1] if THREE else 0.0
-            segs = np.empty((1, NSEG, 2), np.int64)
-            cell_segments(point_cell(points[k], lo, inv_cell, ncell), cell_start, cell_end,
-                          ncell, segs, 0)
-            vacc = np.zeros(pos.shape[1])
-            ksum, psum, ssum = _gather(x, y, z, pos, vel, rho, press, mass, kind, segs, 0, True, vacc, True,
-                                       want_solid)
+            ksum, psum, ssum, v0, v1, v2 = sample_at(want_solid, points[k], cell_start, cell_end, lo, inv_cell,
+                                                     ncell, pos, (0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+                                                     (vel, rho, press, mass, kind))
             ksum_out[k] = ksum
             solid_out[k] = ssum
             limit = kc_limit * max(1.0 - ssum, open_min) if want_solid else kc_limit
             if ksum >= limit and ksum > 0.0:
                 p_out[k] = psum / ksum
-                for d in range(pos.shape[1]):
-                    v_out[k, d] = vacc[d] / ksum
+                v_out[k, 0] = v0 / ksum
+                v_out[k, 1] = v1 / ksum
+                if THREE:
+                    v_out[k, 2] = v2 / ksum
             else:
                 p_out[k] = 0.0
                 for d in range(pos.shape[1]):
@@ -121,16 +117,9 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
     @numba.njit(cache=False, parallel=True)
     def kernel_sum_points(points, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, out):
         _check_grid(inv_cell)
-        dummy = np.zeros(0)
         for k in prange(points.shape[0]):
-            x = points[k, 0]
-            z = points[k, ZA]
-            y = points[k, 1] if THREE else 0.0
-            segs = np.empty((1, NSEG, 2), np.int64)
-            cell_segments(point_cell(points[k], lo, inv_cell, ncell), cell_start, cell_end,
-                          ncell, segs, 0)
-            ksum, _, _ = _gather(x, y, z, pos, pos, rho, rho, mass, kind, segs, 0, False, dummy, True, False)
-            out[k] = ksum
+            out[k] = fluid_sum_at(0, points[k], cell_start, cell_end, lo, inv_cell, ncell, pos, 0.0,
+                                  (rho, mass, kind))
 
     @numba.njit(cache=False, parallel=True)
     def elevation(gauges, z0, z1, dz, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell,
@@ -143,7 +132,6 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
             if m > nz:
                 nz = m
         ks = np.zeros((ng, nz))
-        dummy = np.zeros(0)
         for t in prange(ng * nz):
             g = t // nz
             k = t % nz
@@ -151,18 +139,12 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
             if z > z1[g] + 1e-12 * dz:
                 ks[g, k] = -1.0
                 continue
-            x = gauges[g, 0]
-            y = gauges[g, 1] if THREE else 0.0
             p = np.empty(pos.shape[1])
-            p[0] = x
+            p[0] = gauges[g, 0]
             if THREE:
-                p[1] = y
+                p[1] = gauges[g, 1]
             p[ZA] = z
-            segs = np.empty((1, NSEG, 2), np.int64)
-            cell_segments(point_cell(p, lo, inv_cell, ncell), cell_start, cell_end, ncell,
-                          segs, 0)
-            s, _, _ = _gather(x, y, z, pos, pos, rho, rho, mass, kind, segs, 0, False, dummy, True, False)
-            ks[g, k] = s
+            ks[g, k] = fluid_sum_at(0, p, cell_start, cell_end, lo, inv_cell, ncell, pos, 0.0, (rho, mass, kind))
         for g in range(ng):
             k = 0  # up to the first wet sample (the bed's own sample may read just under the threshold)
             while k < nz and ks[g, k] >= 0.0 and ks[g, k] < threshold:

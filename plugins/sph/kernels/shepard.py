@@ -15,7 +15,7 @@ import math
 import numba
 from numba import prange
 
-from .cells import make_separation
+from .gather import make_gather
 from .smoothing import make_kernel
 from ._memo import memoize_factory
 
@@ -26,33 +26,29 @@ def make_shepard(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
     w_ker, _ = make_kernel(kernel_kind, dim, h)
     THREE = dim == 3
     ZA = dim - 1
-    SUPP2 = (2.0 * float(h)) ** 2
     W0 = w_ker(0.0)
-    separation = make_separation(dim, periodic_axis, period)
+
+    @numba.njit(cache=False, inline="always")
+    def other_fluid(own, j, a):
+        return a[2][j] != 0 or j == own
+
+    @numba.njit(cache=False, inline="always")
+    def pair(acc, own, j, dx, dy, dz, r2, a):
+        rho, mass, _ = a
+        wk = mass[j] * w_ker(math.sqrt(r2))
+        return acc[0] + wk, acc[1] + wk / rho[j]
+
+    fold = make_gather(pair, dim, h, periodic_axis, period, skip=other_fluid).fold
 
     @numba.njit(cache=False, parallel=True)
     def shepard(pos, rho, mass, kind, slot, segs, rho_out):
-        nseg = segs.shape[1]
         for i in prange(pos.shape[0]):
             if kind[i] != 0:
                 rho_out[i] = rho[i]
                 continue
-            xi = pos[i, 0]
-            zi = pos[i, ZA]
             yi = pos[i, 1] if THREE else 0.0
-            num = mass[i] * W0
-            den = mass[i] / rho[i] * W0
-            c = slot[i]
-            for s in range(nseg):
-                for j in range(segs[c, s, 0], segs[c, s, 1]):
-                    if kind[j] != 0 or j == i:
-                        continue
-                    dx, dy, dz, r2 = separation(xi, yi, zi, pos, j)
-                    if r2 >= SUPP2:
-                        continue
-                    wk = mass[j] * w_ker(math.sqrt(r2))
-                    num += wk
-                    den += wk / rho[j]
+            num, den = fold(i, pos[i, 0], yi, pos[i, ZA], segs, slot[i], pos,
+                            (mass[i] * W0, mass[i] / rho[i] * W0), (rho, mass, kind))
             rho_out[i] = num / den
 
     return shepard

@@ -32,7 +32,7 @@ import math
 import numba
 import numpy as np
 
-from .cells import make_point_search
+from .gather import make_gather
 from .smoothing import make_kernel
 from ._memo import memoize_factory
 
@@ -73,16 +73,27 @@ def friction_velocity(U, y, nu):
 def make_wall_shear(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
                     periodic_axis: int | None = None, period: float | None = None, reach: int = 1):
     w_ker, _ = make_kernel(kernel_kind, dim, h)
-    point_cell, cell_segments, NSEG, separation = make_point_search(dim, periodic_axis, period, reach)
-    THREE = dim == 3
-    ZA = dim - 1
     DIM = dim
-    SUPP2 = (2.0 * float(h)) ** 2
+
+    @numba.njit(cache=False, inline="always")
+    def solid(own, j, data):
+        return data[1][j] != 0
+
+    @numba.njit(cache=False, inline="always")
+    def share(acc, own, j, dx, dy, dz, r2, data):
+        # own = (c, ut): the node's force coefficient and tangential velocity; scatter into acc[j]
+        c, ut = own
+        rho, _, acc_out = data
+        f = c * w_ker(math.sqrt(r2)) / rho[j]
+        for d in range(DIM):
+            acc_out[j, d] += f * ut[d]
+        return acc
+
+    share_at = make_gather(share, dim, h, periodic_axis, period, reach, skip=solid).fold_at
 
     @numba.njit(cache=False)
     def wall_shear(nodes, normal, y, v_wall, area, v_node, ks, wet, nu, rho0, pos, rho, kind, cell_start,
                    cell_end, lo, inv_cell, ncell, acc, tau_out):
-        segs = np.empty((1, NSEG, 2), np.int64)
         ut = np.empty(DIM)
         for k in range(nodes.shape[0]):
             tau_out[k] = 0.0
@@ -102,19 +113,6 @@ def make_wall_shear(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
             tau = u_tau * u_tau
             tau_out[k] = tau
             c = -rho0 * tau * area[k] / (U * ks[k])
-            x = nodes[k, 0]
-            z = nodes[k, ZA]
-            yy = nodes[k, 1] if THREE else 0.0
-            cell_segments(point_cell(nodes[k], lo, inv_cell, ncell), cell_start, cell_end, ncell, segs, 0)
-            for s in range(NSEG):
-                for j in range(segs[0, s, 0], segs[0, s, 1]):
-                    if kind[j] != 0:
-                        continue
-                    _, _, _, r2 = separation(x, yy, z, pos, j)
-                    if r2 >= SUPP2:
-                        continue
-                    f = c * w_ker(math.sqrt(r2)) / rho[j]
-                    for d in range(DIM):
-                        acc[j, d] += f * ut[d]
+            share_at((c, ut), nodes[k], cell_start, cell_end, lo, inv_cell, ncell, pos, 0, (rho, kind, acc))
 
     return wall_shear
