@@ -23,12 +23,13 @@ import numba
 import numpy as np
 
 from tsunamicase.plugin_api import STATUS_COMPLETED, STATUS_DIVERGED, STATUS_INTERRUPTED
-from tsunamicase.schema import SPHOptions
 
+from .boundaries import make_boundary
 from .generation import TAG_PADDLE, boundary_layers, generate
-from .integrator import ParticleState, make_evaluator, make_integrator
+from .integrator import INTEGRATORS, ParticleState, make_evaluator, make_integrator
 from .kernels.cells import CellGrid
 from .measure import Measurements
+from .options import SPHOptions
 from .output import build_dataset, write_vtk
 
 CHECKPOINT = "sph_state.npz"
@@ -51,6 +52,7 @@ class SPHRun:
     def __init__(self, scene, effects: frozenset[str], options: dict, ctx):
         self.scene, self.effects, self.ctx = scene, effects, ctx
         self.opts = o = SPHOptions.model_validate(options or {})
+        self.boundary = make_boundary(o)
         dim, dp = scene.dim, scene.dp
         if ctx.threads:
             numba.set_num_threads(min(int(ctx.threads), numba.config.NUMBA_NUM_THREADS))
@@ -67,7 +69,7 @@ class SPHRun:
             paddle_x0 = scene.wave.spec.x0
         # mDBC takes the water to dp/2 of the bed line: start it there (generation.fit_columns_to_bed)
         parts = generate(scene, self.h, layers, paddle=paddle_x0, hydrostatic_c0=self.c0,
-                         fit_bed=o.boundary == "mdbc")
+                         fit_bed=self.boundary.fit_bed)
         self.info = parts.info
         lo = scene.tank_lo - layers * dp
         hi = scene.tank_hi + layers * dp
@@ -85,23 +87,15 @@ class SPHRun:
             self.grid, kernel=o.kernel, h=self.h, rho0=scene.rho0, c0=self.c0, gravity=scene.g, alpha=alpha,
             sps=sps, nu=scene.nu, dp=dp, diffusion=diff.kind if diff else None, delta=diff.delta if diff else 0.0,
             xsph=o.xsph, shepard=o.shepard_every > 0,
-            visc_bound=0.0 if o.wall_function else o.viscosity.boundary_factor,  # the wall function replaces them
+            visc_bound=self.boundary.viscous_factor(),
             tensile=o.tensile_correction if "flow.tensile_correction" in effects else None)
-        if o.boundary == "mdbc":
-            from .boundary import GhostDensityEvaluator
-
-            self.evaluator = GhostDensityEvaluator(self.evaluator, dim=dim, kernel=o.kernel, h=self.h,
-                                                   rho0=scene.rho0, c0=self.c0, g=scene.g, periodic_axis=pax,
-                                                   period=period, order=o.mdbc_order,
-                                                   wall_function="flow.wall_function" in effects, nu=scene.nu, dp=dp,
-                                                   own_pressure=o.mdbc_own_pressure)
+        self.evaluator = self.boundary.wrap(self.evaluator, self)
         self.integrator = make_integrator(o.integrator, self.evaluator, h=self.h, c0=self.c0, rho0=scene.rho0,
                                           cfl=o.cfl, move_boundary=self._move if self.motion else None,
                                           shepard_every=o.shepard_every,
-                                          **({"recouple": o.verlet_steps} if o.integrator == "verlet" else {}))
+                                          **INTEGRATORS[o.integrator].from_options(o))
         extra = {"id": np.arange(len(parts.pos)), "tag": parts.tag}
-        if o.boundary == "mdbc":
-            extra["ghost"] = parts.ghost
+        extra.update(self.boundary.extra_arrays(parts))
         if self.motion is not None:
             extra["x_rest"] = parts.pos[:, 0].copy()
         self.state = ParticleState(parts.pos, np.zeros_like(parts.pos), parts.rho, parts.mass, parts.kind,
@@ -152,11 +146,8 @@ class SPHRun:
             "boundary": self.opts.boundary,
             "boundary_layers": self.info["layers"], "probe_offset_dp": self.probe_offset, "t_reached": float(st.t), "threads": numba.get_num_threads(),
         }
-        if self.opts.boundary == "mdbc":
-            attrs["mdbc_order"] = int(self.opts.mdbc_order)
-            attrs["wall_function"] = int(self.opts.wall_function)
-            attrs["mdbc_own_pressure"] = int(self.opts.mdbc_own_pressure)
-        attrs["viscosity_boundary_factor"] = 0.0 if self.opts.wall_function else self.opts.viscosity.boundary_factor
+        attrs.update(self.boundary.attributes())
+        attrs["viscosity_boundary_factor"] = self.boundary.viscous_factor()
         attrs["tensile_correction"] = float(self.opts.tensile_correction or 0.0)
         return build_dataset(self.scene, self.series, attrs)
 
@@ -205,13 +196,13 @@ class SPHRun:
         good = (self.state.copy(), self.k, {k: list(v) for k, v in self.series.items()})
         dt_start = None
         first_step_s = None
-        symplectic = self.opts.integrator == "symplectic"
+        lands = self.integrator.lands_on_outputs
         status, message = STATUS_COMPLETED, ""
         n_times = len(self.times)
         while self.k < n_times:
             st = self.state
             t_next = self.times[self.k]
-            if symplectic and st.dt is not None:
+            if lands and st.dt is not None:
                 remaining = t_next - st.t
                 if remaining <= 1e-9 * st.dt:
                     self._after_output(None)

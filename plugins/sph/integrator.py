@@ -291,8 +291,27 @@ def _history(state: ParticleState, name: str, like: np.ndarray) -> np.ndarray:
     return a
 
 
+INTEGRATORS: dict[str, type["_Integrator"]] = {}
+
+
 class _Integrator:
+    """Base of the schemes; a subclass with a ``name`` registers itself (``INTEGRATORS``).
+
+    ``lands_on_outputs``: the driver may shorten a step to land on an output time (a one-step
+    scheme); ``from_options(options)`` gives the scheme's own keywords from ``solver.sph``."""
+
+    name = ""
     evaluations_per_step = 1
+    lands_on_outputs = False
+
+    def __init_subclass__(cls, **kw):
+        super().__init_subclass__(**kw)
+        if cls.name:
+            INTEGRATORS[cls.name] = cls
+
+    @classmethod
+    def from_options(cls, options) -> dict:
+        return {}
 
     def __init__(self, evaluate: Callable, timestep: Callable, *, rho0: float,
                  move_boundary: Callable | None = None, dt_fixed: float | None = None,
@@ -326,7 +345,9 @@ class Symplectic(_Integrator):
     ``shepard_every`` > 0, happens in the predictor evaluation of every such step.
     """
 
+    name = "symplectic"
     evaluations_per_step = 2
+    lands_on_outputs = True
 
     def step(self, state: ParticleState) -> float:
         r = self.evaluate(state, shepard=self._shepard_now(state))
@@ -360,11 +381,16 @@ class Verlet(_Integrator):
     ``_ver_vel_prev``, ``_ver_rho_prev``. The first step is a recoupling (Euler) step.
     """
 
+    name = "verlet"
     evaluations_per_step = 1
 
     def __init__(self, *args, recouple: int = 20, **kw):
         super().__init__(*args, **kw)
         self.recouple = int(recouple)
+
+    @classmethod
+    def from_options(cls, options) -> dict:
+        return {"recouple": options.verlet_steps}
 
     def step(self, state: ParticleState) -> float:
         r = self.evaluate(state, shepard=self._shepard_now(state))
@@ -385,10 +411,7 @@ class Verlet(_Integrator):
 
 def make_integrator(scheme: str, evaluate, *, h: float, c0: float, rho0: float = 1000.0,
                     cfl: float = 0.2, **kw):
-    """``scheme`` = "symplectic" or "verlet"; other keywords go to the integrator."""
-    ts = make_timestep(h, c0, cfl)
-    if scheme == "symplectic":
-        return Symplectic(evaluate, ts, rho0=rho0, **kw)
-    if scheme == "verlet":
-        return Verlet(evaluate, ts, rho0=rho0, **kw)
-    raise ValueError(f"unknown integrator {scheme!r}; expected 'symplectic' or 'verlet'")
+    """``scheme``: a registered integrator's name ("symplectic", "verlet"); other keywords go to it."""
+    if scheme not in INTEGRATORS:
+        raise ValueError(f"unknown integrator {scheme!r}; expected one of {sorted(INTEGRATORS)}")
+    return INTEGRATORS[scheme](evaluate, make_timestep(h, c0, cfl), rho0=rho0, **kw)

@@ -141,7 +141,7 @@ def test_symplectic_dt_follows_dualsphysics_rule():
 
 def test_verlet_default_recoupling_is_the_case_default():
     # the integrator's own default and solver.sph.verlet_steps' are one number (20, see above)
-    from tsunamicase.schema import SPHOptions
+    from tsunamicase_sph.options import SPHOptions
     grid, ev, integ, h, c0 = solver(0.2, 0.1, 0.01, scheme="verlet")
     assert integ.recouple == SPHOptions().verlet_steps == 20
 

@@ -11,8 +11,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tests.unit.test_sph_kernels import random_cloud, ref_kernel
-from tsunamicase_sph.boundary import GhostDensityEvaluator
+from tests.helpers.sph_reference import random_cloud, ref_kernel
+from tsunamicase_sph.boundaries.ghost_evaluator import GhostDensityEvaluator
 from tsunamicase_sph.integrator import ParticleState, make_evaluator
 from tsunamicase_sph.kernels.cells import CellGrid
 

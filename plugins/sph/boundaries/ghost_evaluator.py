@@ -41,12 +41,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from .integrator import ForceEvaluator
-from .kernels.eos import make_tait
-from .kernels.ghost import make_ghost_density
-from .kernels.interpolate import make_interpolator
-from .kernels.wall_density import make_wall_density
-from .kernels.wall_shear import make_wall_shear
+from ..integrator import ForceEvaluator
+from ..kernels.eos import make_tait
+from ..kernels.ghost import make_ghost_density
+from ..kernels.interpolate import make_interpolator
+from ..kernels.wall_density import make_wall_density
+from ..kernels.wall_shear import make_wall_shear
 
 GHOST_WET = 0.1  # kernel sum at the ghost below which the boundary particle is dry (rho0)
 DET_LIMIT = 1e-3  # first-order fit's determinant below which the Shepard density is used
