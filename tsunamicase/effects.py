@@ -3,7 +3,11 @@
 An effect is something a case can ask for (a measurement, a physical term, a
 structural response, a reference run). Plugins declare which effects they provide
 (their ``manifest.toml``); the planner closes a case's requests over the
-dependencies below and picks one provider per effect.
+dependencies below and picks one provider per effect. A plugin may add effects of its own
+(its manifest's ``[effects."name"]``): :func:`vocabulary` is this list plus theirs.
+
+``term``: a physical term of the fluid model (a viscosity, a correction), which a fluid plugin
+may not have; the planner leaves such an effect out, with a note, instead of failing.
 """
 
 from __future__ import annotations
@@ -16,17 +20,19 @@ class Effect:
     name: str
     description: str
     depends: tuple[str, ...] = ()
+    term: bool = False
 
 
 _LIST = [
     Effect("flow.free_surface", "free-surface flow of the water in the tank"),
     Effect("flow.wave_paddle", "a moving piston paddle generating waves", ("flow.free_surface",)),
-    Effect("flow.viscosity.artificial", "Monaghan artificial viscosity", ("flow.free_surface",)),
-    Effect("flow.viscosity.laminar_sps", "laminar viscosity with SPS turbulence", ("flow.free_surface",)),
-    Effect("flow.density_diffusion", "delta-SPH density diffusion", ("flow.free_surface",)),
-    Effect("flow.wall_function", "the walls' shear from the smooth-wall law of the wall", ("flow.free_surface",)),
+    Effect("flow.viscosity.artificial", "Monaghan artificial viscosity", ("flow.free_surface",), term=True),
+    Effect("flow.viscosity.laminar_sps", "laminar viscosity with SPS turbulence", ("flow.free_surface",), term=True),
+    Effect("flow.density_diffusion", "delta-SPH density diffusion", ("flow.free_surface",), term=True),
+    Effect("flow.wall_function", "the walls' shear from the smooth-wall law of the wall", ("flow.free_surface",),
+           term=True),
     Effect("flow.tensile_correction", "Monaghan's artificial pressure against the tensile instability",
-           ("flow.free_surface",)),
+           ("flow.free_surface",), term=True),
     Effect("probe.pressure", "pressure at named points and on face panels", ("flow.free_surface",)),
     Effect("probe.elevation", "free-surface elevation at gauges", ("flow.free_surface",)),
     Effect("probe.velocity", "velocity at probes", ("flow.free_surface",)),
@@ -43,18 +49,26 @@ _LIST = [
 
 EFFECTS: dict[str, Effect] = {e.name: e for e in _LIST}
 
-FLUID_OPTION_EFFECTS = ("flow.viscosity.artificial", "flow.viscosity.laminar_sps", "flow.density_diffusion",
-                        "flow.wall_function", "flow.tensile_correction")
+
+def vocabulary(plugins: dict | None = None) -> dict[str, Effect]:
+    """The core's effects and those the plugins' manifests add (a name the core has keeps its own)."""
+    out = dict(EFFECTS)
+    for info in (plugins or {}).values():
+        for name, d in info.effects.items():
+            out.setdefault(name, Effect(name, str(d.get("description", "")), tuple(d.get("depends", ())),
+                                        bool(d.get("term", False))))
+    return out
 
 
-def closure(names) -> list[str]:
+def closure(names, vocab: dict[str, Effect] | None = None) -> list[str]:
     """All effects needed by ``names``, dependencies first."""
+    vocab = EFFECTS if vocab is None else vocab
     out: list[str] = []
 
     def visit(n):
         if n in out:
             return
-        for d in EFFECTS[n].depends:
+        for d in vocab[n].depends:
             visit(d)
         out.append(n)
 

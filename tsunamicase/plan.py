@@ -1,10 +1,13 @@
 """From a case's requests to an ordered list of plugin steps, with the reason for each choice.
 
-1. ``requested(spec)`` lists the effects the case asks for, each with the key that asked.
+1. ``requested(spec)`` lists the effects the case asks for, each with the key that asked
+   (the scene, the plugins' options through their ``effects_from``, the requests).
 2. The request set is closed over the effect dependencies (``effects.EFFECTS``) and
    over each chosen provider's own needs (its manifest).
-3. One provider per effect: the fluid plugin the case names (``solver.fluid``), else the
-   plugin whose manifest marks itself the default, else the only one.
+3. One provider per effect: the fluid plugin the case names (``solver.fluid``, else the default
+   provider of ``flow.free_surface``), else the plugin whose manifest marks itself the default,
+   else the only one. A physical term (an effect marked ``term``) the fluid plugin does not have
+   is left out with a note.
 4. Steps are grouped per plugin and ordered so that every plugin runs after the
    plugins whose results it needs.
 
@@ -16,7 +19,7 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass, field
 
-from .effects import EFFECTS, FLUID_OPTION_EFFECTS, closure
+from .effects import closure, vocabulary
 from .registry import PluginInfo, discover
 
 FLUID_PREFIXES = ("flow.", "probe.", "load.", "output.")
@@ -61,27 +64,22 @@ class Plan:
         return {e.effect for e in self.effects}
 
 
-def requested(spec) -> list[tuple[str, str]]:
-    """(effect, key that asked for it) for everything the case requests."""
+def requested(spec, plugins: dict[str, PluginInfo] | None = None) -> list[tuple[str, str]]:
+    """(effect, key that asked for it) for everything the case requests: the scene's flow, the
+    terms the plugins' options switch on (their ``effects_from``), the measurements, the structural
+    responses, the cross-checks and the plugin-owned requests."""
+    from .sections import plugin_requests
+
+    plugins = discover() if plugins is None else plugins
     out: list[tuple[str, str]] = []
     r = spec.requests
     if spec.water or spec.wave is not None:
         out.append(("flow.free_surface", "water" if spec.water else "wave"))
     if spec.wave is not None:
         out.append(("flow.wave_paddle", f"wave.{spec.wave.kind}"))
-    sph = spec.solver.sph
-    if spec.water or spec.wave is not None:
-        if sph.viscosity.artificial:
-            out.append(("flow.viscosity.artificial", f"solver.sph.viscosity.artificial = {sph.viscosity.artificial}"))
-        if sph.viscosity.laminar_sps:
-            out.append(("flow.viscosity.laminar_sps", "solver.sph.viscosity.laminar_sps = true"))
-        if sph.wall_function:
-            out.append(("flow.wall_function", "solver.sph.wall_function = true"))
-        if sph.tensile_correction:
-            out.append(("flow.tensile_correction", f"solver.sph.tensile_correction = {sph.tensile_correction}"))
-        d = sph.diffusion()
-        if d is not None:
-            out.append(("flow.density_diffusion", f"solver.sph.density_diffusion = {d.kind} (delta {d.delta})"))
+    for name, info in plugins.items():
+        if info.effects_from:  # (reading a section the case leaves out imports its plugin's options)
+            out += info.effects_for(getattr(spec.solver, name, None), spec)
     if r.pressure:
         out.append(("probe.pressure", "requests.pressure"))
     if r.elevation:
@@ -100,15 +98,23 @@ def requested(spec) -> list[tuple[str, str]]:
             if s.response.needs_fluid():
                 out.append(("load.surface_pressure", key + ".load.source = fluid"))
                 out.append(("structure.response", key))
-            elif s.response.load.source != "none":
+            elif s.response.wants_response():
                 out.append(("structure.response", key))
             if s.response.wants_modes():
                 out.append(("structure.modes", key + ".modes"))
-    if "openfoam" in r.crosscheck:
-        out.append(("reference.openfoam", "requests.crosscheck"))
-    if r.design_codes_request() is not None:
-        out.append(("reference.design_codes", "requests.design_codes"))
+    for name in r.crosscheck:
+        out.append((f"reference.{name}", "requests.crosscheck"))
+    for key, _, effect, _ in plugin_requests(spec):
+        out.append((effect, f"requests.{key}"))
     return out
+
+
+def default_fluid(plugins: dict[str, PluginInfo]) -> str | None:
+    """The plugin that provides the fluid effects when the case names none: the default provider of
+    flow.free_surface."""
+    cands = [p for p in plugins.values() if "flow.free_surface" in p.provides]
+    pick = [p for p in cands if p.is_default("flow.free_surface")] or cands
+    return pick[0].name if pick else None
 
 
 def _install(info: PluginInfo) -> str:
@@ -117,19 +123,25 @@ def _install(info: PluginInfo) -> str:
 
 def make_plan(spec, plugins: dict[str, PluginInfo] | None = None, only: str | None = None) -> Plan:
     plugins = discover() if plugins is None else plugins
-    asked = requested(spec)
+    vocab = vocabulary(plugins)
+    asked = requested(spec, plugins)
     why: dict[str, str] = {}
     for eff, key in asked:
         why.setdefault(eff, key)
+    unknown = [e for e in why if e not in vocab]
+    if unknown:
+        raise PlanError(why[unknown[0]], f"effect '{unknown[0]}' is in no plugin's vocabulary (found: "
+                        f"{sorted(plugins)})")
     notes: list[str] = []
     if only is not None:
         if only not in plugins:
             raise PlanError("--only", f"no plugin named '{only}' (have {sorted(plugins)})")
-        if only == "openfoam" and "flow.free_surface" in why:
-            # run the fluid scene in OpenFOAM on its own
-            why.pop("reference.openfoam", None)
+        if "flow.free_surface" in why and "flow.free_surface" in plugins[only].provides:
+            # the plugin runs the fluid scene on its own: its own cross-check is that run
+            for eff in [e for e in why if e.startswith("reference.") and e in plugins[only].provides]:
+                why.pop(eff)
     fluid = only if only in plugins and any(e.startswith("flow.") for e in plugins[only].provides) else \
-        spec.solver.fluid
+        (spec.solver.fluid or default_fluid(plugins))
 
     def provider_for(effect: str) -> str:
         cands = [p for p in plugins.values() if effect in p.provides]
@@ -144,35 +156,36 @@ def make_plan(spec, plugins: dict[str, PluginInfo] | None = None, only: str | No
         if not pick:
             key = why.get(effect, "")
             avail = sorted(p.name for p in plugins.values())
-            raise PlanError(key, f"effect '{effect}' ({EFFECTS[effect].description}) is provided by no "
+            raise PlanError(key, f"effect '{effect}' ({vocab[effect].description}) is provided by no "
                             f"{'selected ' if only else ''}plugin (found: {avail})")
         return pick[0].name
 
     # close over effect dependencies and provider needs
     choices: dict[str, str] = {}
-    todo = closure(why)
+    todo = closure(why, vocab)
     for eff in todo:  # give every dependency the effect that pulled it in
-        for dep in EFFECTS[eff].depends:
+        for dep in vocab[eff].depends:
             why.setdefault(dep, f"needed by {eff}")
     while todo:
         eff = todo.pop(0)
         if eff in choices:
             continue
-        if only is not None and eff in FLUID_OPTION_EFFECTS and eff not in plugins[only].provides:
+        term = vocab[eff].term
+        if only is not None and term and eff not in plugins[only].provides:
             notes.append(f"{eff}: not offered by {only}; left out")
             continue
-        if eff in FLUID_OPTION_EFFECTS and eff not in plugins.get(fluid, PluginInfo("", "", "", "", {})).provides:
+        if term and eff not in plugins.get(fluid, PluginInfo("", "", "", "", {})).provides:
             notes.append(f"{eff}: the fluid plugin '{fluid}' has no such term; left out")
             continue
         if only is not None and eff not in plugins[only].provides:
             if eff.startswith("flow."):  # the physics of the scene itself: leaving it out would mislead
-                raise PlanError(why.get(eff, "--only"), f"effect '{eff}' ({EFFECTS[eff].description}) is not "
+                raise PlanError(why.get(eff, "--only"), f"effect '{eff}' ({vocab[eff].description}) is not "
                                 f"provided by {only}; --only {only} cannot run this scene")
             notes.append(f"{eff} (asked by {why.get(eff, '?')}): not provided by {only}; left out by --only")
             continue
         prov = provider_for(eff)
         choices[eff] = prov
-        for dep in closure(plugins[prov].needs(eff) + list(EFFECTS[eff].depends)):
+        for dep in closure(plugins[prov].needs(eff) + list(vocab[eff].depends), vocab):
             if dep not in choices and dep not in todo:
                 why.setdefault(dep, f"needed by {eff}")
                 todo.append(dep)
@@ -183,7 +196,7 @@ def make_plan(spec, plugins: dict[str, PluginInfo] | None = None, only: str | No
             raise PlanError(why.get(eff, ""), f"effect '{eff}' needs plugin '{prov}', which is not available "
                             f"here{_install(info)}")
 
-    ordered = [e for e in closure(choices) if e in choices]
+    ordered = [e for e in closure(choices, vocab) if e in choices]
     effects = [EffectChoice(e, choices[e], why.get(e, "")) for e in ordered]
 
     # group per plugin; a plugin depends on the providers of the needs of its effects
@@ -194,7 +207,7 @@ def make_plan(spec, plugins: dict[str, PluginInfo] | None = None, only: str | No
     for e in ordered:
         p = choices[e]
         # hard needs, plus soft "uses" (e.g. fem uses the fluid's panels when the plan has them)
-        for d in plugins[p].needs(e) + plugins[p].uses(e) + list(EFFECTS[e].depends):
+        for d in plugins[p].needs(e) + plugins[p].uses(e) + list(vocab[e].depends):
             if d in choices and choices[d] != p:
                 deps[p].add(choices[d])
     steps: list[Step] = []

@@ -1,15 +1,21 @@
-"""What a plugin sees of the core: the run context and the base class.
+"""What a plugin sees of the core: the run context, the base class and the shared vocabulary.
 
-A plugin package holds two things:
+A plugin package holds:
 
 * ``manifest.toml`` beside its ``__init__.py``: its name, version, the effects it
-  provides and what each needs, and what it requires of the machine. The registry
-  reads this file *without importing the package*, so that planning a case never
-  imports a solver the plan does not use.
+  provides and what each needs, the light modules that hold its options model, the effects
+  those options ask for, its checks and its compare rows, and what it requires of the machine
+  (see :mod:`tsunamicase.registry`). The registry reads this file *without importing the
+  package*, so that planning a case never imports a solver the plan does not use.
+* its options model (a :class:`Strict` pydantic model, importable without numba), validated at
+  ``solver.<name>`` of every case, and ``effects_from(options, spec)``, the effects they ask for;
 * a class named by the ``tsunamicase.plugins`` entry point, subclassing
   :class:`Plugin`, whose :meth:`Plugin.run` is called by the runner with the scene,
   the effects the plan enabled for it, the upstream datasets and a
   :class:`RunContext`.
+
+One name per plugin: entry point, manifest ``name``, options section ``solver.<name>`` and
+result file ``<name>.nc`` are the same word; its package is ``tsunamicase_<name>``.
 
 ``run`` returns an :class:`xarray.Dataset` following the results contract (see
 ``tsunamicase.results``) with the global attribute ``status`` set to one of
@@ -25,12 +31,36 @@ import logging
 import threading
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import Annotated, Any, Callable
+
+from pydantic import BaseModel, ConfigDict, Field
 
 STATUS_COMPLETED = "completed"
 STATUS_INTERRUPTED = "interrupted"
 STATUS_DIVERGED = "diverged"
 STATUSES = (STATUS_COMPLETED, STATUS_INTERRUPTED, STATUS_DIVERGED)
+
+
+class Strict(BaseModel):
+    """Base of every case-file model: unknown keys and non-finite numbers are errors."""
+
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
+
+
+#: a position or extent: (x, z) in 2-D, (x, y, z) in 3-D [m]
+Vec = Annotated[list[float], Field(min_length=2, max_length=3)]
+#: a 3-vector (x, y, z)
+Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]
+
+
+@dataclass
+class CompareTable:
+    """A table a plugin adds to ``tsunamicase compare`` (its manifest's ``compare`` hook returns a list
+    of them): ``rows`` are dicts of values, ``columns`` the (key, header) pairs shown, in order."""
+
+    title: str
+    rows: list[dict]
+    columns: list[tuple[str, str]]
 
 
 class PluginError(RuntimeError):

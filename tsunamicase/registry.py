@@ -1,13 +1,38 @@
 """Plugins found through the entry-point group ``tsunamicase.plugins``.
 
-Each plugin's declarations come from a ``manifest.toml`` beside its package's
-``__init__.py`` (or ``manifests/<name>.toml`` in the core package), read WITHOUT
-importing the package: listing or planning never imports a solver. The plugin's
-class is imported only by :meth:`PluginInfo.load`, when a plan step runs it.
+Each plugin's declarations come from its manifest, read WITHOUT importing the plugin: listing,
+validating or planning never imports a solver. The manifest is ``manifest.toml`` beside the
+package's ``__init__.py``, or, for a plugin that is one module, a literal dict ``MANIFEST = {...}``
+at its top level (read from the source text, not executed). The plugin's class is imported only
+by :meth:`PluginInfo.load`, when a plan step runs it; the light modules a manifest names
+(options, checks, compare rows) are imported when the case or a comparison needs them.
+
+The manifest's keys (see ``docs/extending.md``):
+
+* ``name``, ``version``, ``class`` ("module:Class"), ``description``;
+* ``[provides."effect"]`` with ``needs``, ``uses`` and ``default`` (see :mod:`tsunamicase.plan`);
+* ``[effects."effect"]``: effects the plugin adds to the vocabulary (``description``,
+  ``depends``, ``term``: a physical term of the fluid model, left out when the fluid plugin does
+  not have it);
+* ``options`` ("module:Model"): the pydantic model of the case's ``solver.<name>`` section;
+  ``effects_from`` ("module:function"): ``(options, spec) -> [(effect, reason)]``, the effects
+  those options ask for;
+* ``[requests."key"]`` with ``type`` ("module:Type", validated at ``requests.<key>``) and
+  ``effect``: a request the plugin owns, asking for ``effect`` when given;
+* ``response`` ("module:Model"): the model of ``structures[i].response`` (the structural model);
+* ``check`` ("module:function"): ``(scene, effects, options) -> [(key, message)]``, input the
+  plugin cannot run, reported before anything is written;
+* ``compare`` ("module:function"): ``(run_dir) -> [CompareTable]``, tables the plugin adds to
+  ``tsunamicase compare`` from the files it wrote; ``compare_series = false``: its result file
+  holds no series of its own (compare does not read it as one);
+* ``[requires]``: ``executables``, ``python_modules``, ``install_hint``.
 """
 
 from __future__ import annotations
 
+import ast
+import copy
+import importlib
 import importlib.util
 import shutil
 import tomllib
@@ -18,17 +43,30 @@ from pathlib import Path
 GROUP = "tsunamicase.plugins"
 
 
+def load_target(target: str):
+    """The object a ``"module:attribute"`` string names (the module is imported)."""
+    module, _, attr = target.partition(":")
+    return getattr(importlib.import_module(module), attr)
+
+
 @dataclass
 class PluginInfo:
     name: str
     version: str
     description: str
     target: str  # "module:Class"
-    provides: dict[str, dict]  # effect -> {"needs": [...], "default": bool}
+    provides: dict[str, dict]  # effect -> {"needs": [...], "uses": [...], "default": bool}
     executables: list[str] = field(default_factory=list)
     python_modules: list[str] = field(default_factory=list)
     install_hint: str = ""
     check: str = ""  # "module:function" -> (scene, effects, options) -> [(key, message)]: input it cannot run
+    options: str = ""  # "module:Model" of solver.<name>
+    effects_from: str = ""  # "module:function" -> (options, spec) -> [(effect, reason)]
+    requests: dict[str, dict] = field(default_factory=dict)  # key -> {"type": "module:Type", "effect": ...}
+    response: str = ""  # "module:Model" of structures[i].response
+    compare: str = ""  # "module:function" -> (run_dir) -> [CompareTable]
+    compare_series: bool = True  # False: <name>.nc holds no series of its own for compare
+    effects: dict[str, dict] = field(default_factory=dict)  # effects this plugin adds to the vocabulary
 
     def missing(self) -> list[str]:
         out = [f"executable '{e}' not found on PATH" for e in self.executables if shutil.which(e) is None]
@@ -54,13 +92,23 @@ class PluginInfo:
         """The manifest's input check (imports only the module it names); [] when it has none."""
         if not self.check:
             return []
-        module, _, fn = self.check.partition(":")
-        return list(getattr(importlib.import_module(module), fn)(scene, effects, options))
+        return list(load_target(self.check)(scene, effects, options))
+
+    def options_model(self):
+        """The pydantic model of ``solver.<name>``, or None."""
+        return load_target(self.options) if self.options else None
+
+    def effects_for(self, options, spec) -> list[tuple[str, str]]:
+        """The effects ``solver.<name>`` asks for, each with the setting that asked."""
+        if not self.effects_from or options is None:
+            return []
+        return list(load_target(self.effects_from)(options, spec))
+
+    def compare_rows(self, run_dir) -> list[dict]:
+        return list(load_target(self.compare)(run_dir)) if self.compare else []
 
     def load(self):
-        module, _, cls = self.target.partition(":")
-        mod = importlib.import_module(module)
-        return getattr(mod, cls)()
+        return load_target(self.target)()
 
 
 def _package_dir(top: str) -> Path | None:
@@ -70,27 +118,61 @@ def _package_dir(top: str) -> Path | None:
     return Path(list(spec.submodule_search_locations)[0])
 
 
-def read_manifest(path: Path, target: str) -> PluginInfo:
-    data = tomllib.loads(path.read_text())
+def _info(data: dict, target: str) -> PluginInfo:
     req = data.get("requires", {})
     return PluginInfo(
         name=data["name"], version=str(data.get("version", "0")), description=data.get("description", ""),
         target=data.get("class", target), provides={k: dict(v) for k, v in data.get("provides", {}).items()},
         executables=list(req.get("executables", [])), python_modules=list(req.get("python_modules", [])),
-        install_hint=req.get("install_hint", ""), check=str(data.get("check", "")))
+        install_hint=req.get("install_hint", ""), check=str(data.get("check", "")),
+        options=str(data.get("options", "")), effects_from=str(data.get("effects_from", "")),
+        requests={k: dict(v) for k, v in data.get("requests", {}).items()}, response=str(data.get("response", "")),
+        compare=str(data.get("compare", "")), compare_series=bool(data.get("compare_series", True)),
+        effects={k: dict(v) for k, v in data.get("effects", {}).items()})
 
 
-def discover() -> dict[str, PluginInfo]:
-    found: dict[str, PluginInfo] = {}
-    for ep in entry_points(group=GROUP):
-        top = ep.value.split(":")[0].split(".")[0]
-        d = _package_dir(top)
-        if d is None:
-            continue
-        for cand in (d / "manifests" / f"{ep.name}.toml", d / "manifest.toml"):
-            if cand.is_file():
-                info = read_manifest(cand, ep.value)
-                if info.name == ep.name:
-                    found[info.name] = info
-                    break
-    return dict(sorted(found.items()))
+def read_manifest(path: Path, target: str) -> PluginInfo:
+    return _info(tomllib.loads(path.read_text()), target)
+
+
+def module_manifest(module: str) -> dict | None:
+    """``MANIFEST`` of a one-module plugin, read from its source text without importing it."""
+    spec = importlib.util.find_spec(module)
+    if spec is None or spec.origin is None or not spec.origin.endswith(".py"):
+        return None
+    tree = ast.parse(Path(spec.origin).read_text())
+    for node in tree.body:
+        if isinstance(node, ast.Assign) and any(isinstance(t, ast.Name) and t.id == "MANIFEST" for t in node.targets):
+            return ast.literal_eval(node.value)
+    return None
+
+
+def _find(ep) -> PluginInfo | None:
+    module = ep.value.split(":")[0]
+    top = module.split(".")[0]
+    d = _package_dir(top)
+    if d is None:
+        data = module_manifest(module)
+        return _info(data, ep.value) if data else None
+    for cand in (d / "manifests" / f"{ep.name}.toml", d / "manifest.toml"):
+        if cand.is_file():
+            return read_manifest(cand, ep.value)
+    return None
+
+
+_FOUND: dict[str, PluginInfo] | None = None
+
+
+def discover(refresh: bool = False) -> dict[str, PluginInfo]:
+    """The plugins found, by name (a fresh copy each call; ``refresh`` looks for them again, e.g.
+    after installing one)."""
+    global _FOUND
+    if _FOUND is None or refresh:
+        importlib.invalidate_caches()
+        found: dict[str, PluginInfo] = {}
+        for ep in entry_points(group=GROUP):
+            info = _find(ep)
+            if info is not None and info.name == ep.name:
+                found[info.name] = info
+        _FOUND = dict(sorted(found.items()))
+    return {k: copy.deepcopy(v) for k, v in _FOUND.items()}

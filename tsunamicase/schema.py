@@ -1,28 +1,28 @@
-"""Pydantic models of the case file.
+"""Pydantic models of the case file: the scene and its measurements (the core's vocabulary).
 
 Every field's description names its unit. Unknown keys are rejected everywhere
 (``extra="forbid"``). Checks that need the whole case (water inside the tank, a
 probe inside the domain, a panel naming an existing face) live in
 :mod:`tsunamicase.scene`, which turns a :class:`CaseSpec` into a resolved scene.
+
+What plugins own is validated by their own models through the registry
+(:mod:`tsunamicase.sections`): ``solver.<plugin>``, plugin requests such as
+``requests.design_codes``, and ``structures[i].response``. Where the line is drawn: the core keeps
+what several plugins read the same way (geometry, water, wave makers, probes, gauges, forces);
+a section whose content only one plugin interprets is that plugin's.
 """
 
 from __future__ import annotations
 
-from typing import Annotated, Literal, Union
+from typing import Annotated, Any, Literal, Union
 
-from pydantic import BaseModel, ConfigDict, Field, PositiveFloat, field_validator, model_validator
+from pydantic import Field, PositiveFloat, field_validator, model_validator
 
-from .schema_fem import FemOptions, Response
+from . import sections
+from .plugin_api import Strict, Vec, Vec3
 from .schema_waves import WaveSource
 
 SCHEMA_VERSION = 1
-
-
-class Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
-
-
-Vec = Annotated[list[float], Field(min_length=2, max_length=3)]
 
 
 class Resolution(Strict):
@@ -115,8 +115,7 @@ class BoxGeom(Strict):
 
 
 class CylinderGeom(Strict):
-    center: Annotated[list[float], Field(min_length=3, max_length=3)] = Field(
-        ..., description="centre of the base (x, y, z) [m] (3-D only)")
+    center: Vec3 = Field(..., description="centre of the base (x, y, z) [m] (3-D only)")
     radius: PositiveFloat = Field(..., description="radius [m]")
     height: PositiveFloat = Field(..., description="height [m]")
 
@@ -134,8 +133,7 @@ class ProfileGeom(Strict):
 
 class StlGeom(Strict):
     path: str = Field(..., description="STL file (ASCII or binary), metres, relative to the case file (3-D only)")
-    translate: Annotated[list[float], Field(min_length=3, max_length=3)] = Field(
-        default_factory=lambda: [0.0, 0.0, 0.0], description="translation applied to the STL [m]")
+    translate: Vec3 = Field(default_factory=lambda: [0.0, 0.0, 0.0], description="translation applied to the STL [m]")
 
 
 class Structure(Strict):
@@ -145,7 +143,13 @@ class Structure(Strict):
     cylinder: CylinderGeom | None = Field(None, description="a vertical circular cylinder (3-D)")
     profile: ProfileGeom | None = Field(None, description="a section profile such as a recurve seawall")
     stl: StlGeom | None = Field(None, description="a closed surface from an STL file (3-D)")
-    response: Response | None = Field(None, description="ask for the structure's response (structure.response)")
+    response: Any = Field(None, description="ask for the structure's response (structure.response): the "
+                          "structural plugin's model (fem: docs/fem.md)")
+
+    @field_validator("response", mode="before")
+    @classmethod
+    def _response(cls, v):
+        return sections.validate_response(v)
 
     @model_validator(mode="after")
     def _one_geometry(self):
@@ -204,19 +208,6 @@ class SnapshotRequest(Strict):
     interval: PositiveFloat = Field(..., description="interval between VTK snapshots [s]")
 
 
-DESIGN_CODE_NAMES = ("fema_hydrostatic", "fema_drag", "cross", "cross_dry", "osu", "asakura", "fujima",
-                     "ocadi", "cch", "usace", "okada", "okada_breaking", "hiroi")
-
-
-class DesignCodesRequest(Strict):
-    codes: list[Literal[DESIGN_CODE_NAMES]] = Field(..., min_length=1, description="formulas to evaluate")
-    structure: str | None = Field(None, description="structure whose face force is compared (default: first)")
-    face: str = Field("front", description="face compared")
-    gauge: str | None = Field(None, description="elevation gauge giving the bore height (default: nearest upstream)")
-    velocity_probe: str | None = Field(None, description="velocity probe giving the bore velocity (default: nearest)")
-    width: PositiveFloat | None = Field(None, description="loaded width b [m] (default: the face width; 1 in 2-D)")
-
-
 class Requests(Strict):
     pressure: list[Union[PointProbe, PanelProbe]] = Field(default_factory=list, description="pressure probes [Pa]")
     elevation: list[Gauge] = Field(default_factory=list, description="free-surface gauges [m]")
@@ -224,110 +215,26 @@ class Requests(Strict):
     force: list[ForceRequest] = Field(default_factory=list, description="forces on faces [N; N m-1 in 2-D]")
     front: FrontRequest | None = Field(None, description="surge front position [m]")
     snapshots: SnapshotRequest | None = Field(None, description="VTK snapshots for ParaView")
-    crosscheck: list[Literal["openfoam"]] = Field(default_factory=list, description="reference solvers to run")
-    design_codes: list[Literal[DESIGN_CODE_NAMES]] | DesignCodesRequest | None = Field(
-        None, description="design-code formulas evaluated from the simulated bore")
+    crosscheck: list[str] = Field(default_factory=list, description="reference solvers to run on the same scene "
+                                  "(a fluid plugin N providing reference.N, e.g. openfoam)")
 
-    def design_codes_request(self) -> DesignCodesRequest | None:
-        if self.design_codes is None:
-            return None
-        if isinstance(self.design_codes, list):
-            return DesignCodesRequest(codes=self.design_codes) if self.design_codes else None
-        return self.design_codes
+    def __getattr__(self, name: str):
+        try:
+            return super().__getattr__(name)
+        except AttributeError:
+            if not name.startswith("_") and name in sections.request_owners():
+                return None  # a plugin's request the case does not give
+            raise
 
-
-# ---------------------------------------------------------------- solver options
-class Viscosity(Strict):
-    artificial: float | None = Field(0.01, ge=0, description="Monaghan artificial viscosity alpha [1]; null: off")
-    laminar_sps: bool = Field(False, description="laminar + SPS turbulence (uses fluid.kinematic_viscosity)")
-    boundary_factor: float = Field(1.0, ge=0, description="factor on the viscous terms between fluid and boundary "
-                                   "particles (DualSPHysics' ViscoBoundFactor); 0: the walls exert no shear [1]")
-
-
-class DensityDiffusion(Strict):
-    kind: Literal["fourtakas", "molteni", "none"] = Field("fourtakas", description="delta-SPH variant")
-    delta: float = Field(0.1, ge=0, description="delta coefficient [1]")
-
-
-class SPHOptions(Strict):
-    kernel: Literal["wendland", "cubic"] = Field("wendland", description="smoothing kernel")
-    integrator: Literal["symplectic", "verlet"] = Field("symplectic", description="time integrator")
-    verlet_steps: int = Field(20, ge=1, description="verlet: an Euler step every this many steps, which damps "
-                              "the leapfrog's odd-even mode (DualSPHysics' VerletSteps) [steps]")
-    cfl: PositiveFloat = Field(0.2, le=1.0, description="Courant number of the variable time step [1]")
-    coef_sound: PositiveFloat = Field(10.0, description="c0 = coef_sound * sqrt(g h_max) [1]")
-    sound_speed: PositiveFloat | None = Field(None, description="c0 given directly [m s-1] (overrides coef_sound)")
-    coef_h: PositiveFloat = Field(1.0, description="h = coef_h * sqrt(dim) * dp [1]")
-    viscosity: Viscosity = Field(default_factory=Viscosity, description="viscosity terms")
-    density_diffusion: DensityDiffusion | float | None = Field(
-        default_factory=DensityDiffusion, description="density diffusion: a delta (Fourtakas), an object, or null")
-    shepard_every: int = Field(0, ge=0, description="Shepard density filter every N steps (0: off) [steps]")
-    xsph: float | None = Field(None, ge=0, le=1, description="XSPH epsilon [1]; null: off")
-    boundary: Literal["dbc", "mdbc"] = Field("dbc", description="boundary particles: 'dbc' (density by continuity, "
-                                             "DualSPHysics' classic DBC) or 'mdbc' (density from a ghost node "
-                                             "mirrored into the fluid, English et al. 2021)")
-    mdbc_order: Literal[0, 1] = Field(0, description="mdbc ghost density: 0 the Shepard pressure plus the "
-                                      "hydrostatic difference, 1 English et al.'s first-order (linearly "
-                                      "extrapolated) density")
-    mdbc_own_pressure: bool = Field(False, description="mdbc: no boundary particle's pressure under what its own "
-                                    "fluid neighbours give (their Shepard pressure plus the hydrostatic "
-                                    "difference, Adami et al. 2012), so that fluid reaching into a wall where "
-                                    "the ghost nodes see none is pushed back (needs boundary: mdbc)")
-    boundary_layers: int | None = Field(None, ge=1, description="boundary particle layers (default: enough for "
-                                        "the kernel support)")
-    probe_offset: float | None = Field(None, ge=0, description="wall probes sample this many dp into the fluid "
-                                       "along the face normal [dp] (default: one smoothing length h)")
-    probe_wet_threshold: float = Field(0.5, gt=0, le=1, description="kernel sum below which a probe reads dry "
-                                       "(DualSPHysics' KClimit) [1]")
-    dt_floor: PositiveFloat = Field(1e-4, description="stop as diverged when dt < dt_floor * starting dt [1]")
-    wall_function: bool = Field(False, description="the walls' shear from the smooth-wall law of the wall (Spalding "
-                                "1961) at mDBC's ghost nodes, in place of the viscous terms between fluid and "
-                                "boundary particles (needs boundary: mdbc)")
-    tensile_correction: float | None = Field(None, ge=0, description="Monaghan's (2000) artificial pressure "
-                                             "against the tensile instability: epsilon of R = eps |P|/rho^2 for "
-                                             "negative pressures, 0.2 in his paper [1]; null: off")
-
-    @model_validator(mode="after")
-    def _mdbc_options_need_mdbc(self):
-        if self.wall_function and self.boundary != "mdbc":
-            raise ValueError("wall_function: needs boundary: mdbc (the shear is applied at its ghost nodes), "
-                             f"got boundary: {self.boundary}")
-        if self.mdbc_own_pressure and self.boundary != "mdbc":
-            raise ValueError(f"mdbc_own_pressure: needs boundary: mdbc, got boundary: {self.boundary}")
-        return self
-
-    def diffusion(self) -> DensityDiffusion | None:
-        d = self.density_diffusion
-        if d is None:
-            return None
-        if isinstance(d, (int, float)):
-            return DensityDiffusion(kind="fourtakas", delta=float(d)) if d > 0 else None
-        return None if d.kind == "none" or d.delta == 0 else d
-
-
-class OpenFOAMOptions(Strict):
-    cells_per_dp: PositiveFloat = Field(1.0, description="mesh cells per particle spacing dp [1]")
-    max_co: PositiveFloat = Field(0.5, description="maximum Courant number [1]")
-    max_alpha_co: PositiveFloat = Field(0.5, description="maximum interface Courant number [1]")
-    threads: int = Field(1, ge=1, description="MPI processes (simple decomposition) [1]")
-    keep_case: bool = Field(True, description="keep the OpenFOAM case directory in the run directory")
-    mesh: Literal["auto", "blockmesh", "castellated"] = Field(
-        "auto", description="mesh: blockmesh (box tank), castellated (stepped, orthogonal: beds and structures); "
-        "auto picks blockmesh when nothing lies inside the tank")
-    air_density: PositiveFloat = Field(1.2, description="density of the air phase [kg m-3]")
-    surface_tension: float = Field(0.07, ge=0, description="water-air surface tension [N m-1]")
-    wave_model: Literal["auto", "StokesI", "StokesII", "StokesV", "cnoidal", "streamFunction", "Boussinesq",
-                        "Grimshaw", "McCowan"] = Field(
-        "auto", description="v1912 wave model of the inlet for the case's wave maker (auto: chosen from H, T, depth; "
-        "see docs/openfoam.md)")
-    wave_absorption: bool = Field(True, description="active absorption at the wave inlet (v1912 activeAbsorption)")
-
-
-class SolverOptions(Strict):
-    sph: SPHOptions = Field(default_factory=SPHOptions, description="SPH plugin options")
-    fem: FemOptions = Field(default_factory=FemOptions, description="FE plugin options")
-    openfoam: OpenFOAMOptions = Field(default_factory=OpenFOAMOptions, description="OpenFOAM plugin options")
-    fluid: Literal["sph", "openfoam"] = Field("sph", description="which plugin provides the fluid effects")
+    @field_validator("crosscheck")
+    @classmethod
+    def _references(cls, v):
+        known = sorted(n for n, p in sections.discover().items()
+                       if f"reference.{n}" in p.provides and "flow.free_surface" in p.provides)
+        for name in v:
+            if name not in known:
+                raise ValueError(f"unknown cross-check {name!r}; the plugins found offer {known}")
+        return v
 
 
 class CaseSpec(Strict):
@@ -343,8 +250,20 @@ class CaseSpec(Strict):
     water: list[WaterBlock] = Field(default_factory=list, description="initial water")
     wave: WaveSource | None = Field(None, description="wave maker")
     structures: list[Structure] = Field(default_factory=list, description="structures in the flow")
-    requests: Requests = Field(default_factory=Requests, description="what to measure and compute")
-    solver: SolverOptions = Field(default_factory=SolverOptions, description="options per plugin")
+    requests: Requests = Field(default_factory=Requests, description="what to measure and compute (plugins may "
+                               "own a request: requests.design_codes)")
+    solver: sections.SolverOptions = Field(default_factory=lambda: sections.validate_solver(None),
+                                           description="options per plugin (solver.<plugin>) and the fluid plugin")
+
+    @field_validator("requests", mode="before")
+    @classmethod
+    def _plugin_requests(cls, v):
+        return sections.validate_requests(Requests, v)
+
+    @field_validator("solver", mode="before")
+    @classmethod
+    def _plugin_options(cls, v):
+        return sections.validate_solver(v)
 
     @model_validator(mode="after")
     def _needs_domain(self):

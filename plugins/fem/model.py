@@ -1,6 +1,6 @@
 """From a case's ``Response`` to an assembled FE model with its supports.
 
-Geometry conventions (see :mod:`tsunamicase.schema_fem`): plates and stud walls stand in
+Geometry conventions (see :mod:`tsunamicase_fem.options`): plates and stud walls stand in
 the y-z plane at x = 0, loaded face 'front' towards -x; houses span the box
 [0, length] x [0, width] x [0, height] with the scene's box face names.
 """

@@ -12,7 +12,7 @@ from pydantic import ValidationError
 from tsunamicase.geometry import quad_face, segment_face
 from tsunamicase.plugin_api import RunContext
 from tsunamicase.results import read_dataset, write_dataset
-from tsunamicase.schema_fem import FemOptions, Response
+from tsunamicase_fem.options import FemOptions, Response
 from tsunamicase_fem.plugin import FEMPlugin
 
 STEEL = {"steel": {"E": 180e9, "nu": 0.3, "rho": 7850.0}}

@@ -1,8 +1,8 @@
-"""Case-file models of a structure's response (the FE plugin's inputs).
+"""The FE plugin's part of the case file: ``structures[i].response`` (:class:`Response`, the
+structural model) and ``solver.fem`` (:class:`FemOptions`).
 
-Owned by the FE plugin work; the core only relies on the three methods of
-:class:`Response` (``needs_fluid``, ``wants_modes``, ``loaded_faces``) and on
-:class:`FemOptions` being a pydantic model with ``extra="forbid"``.
+The core reads a response only through four methods (``needs_fluid``, ``wants_response``,
+``wants_modes``, ``loaded_faces``); the manifest names both models (``response``, ``options``).
 
 The FE model has its own coordinates: a plate or stud wall stands in the y-z plane at
 x = 0 with its loaded face ('front') towards -x, width along +y from 0, height along +z
@@ -16,11 +16,9 @@ from __future__ import annotations
 
 from typing import Annotated, Literal, Union
 
-from pydantic import BaseModel, ConfigDict, Field, PositiveFloat, model_validator
+from pydantic import Field, PositiveFloat, model_validator
 
-
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
+from tsunamicase.plugin_api import Strict as _Strict
 
 
 class MaterialSpec(_Strict):
@@ -226,6 +224,10 @@ class Response(_Strict):
 
     def needs_fluid(self) -> bool:
         return self.load.source == "fluid"
+
+    def wants_response(self) -> bool:
+        """A transient or static response is asked for (any load but 'none')."""
+        return self.load.source != "none"
 
     def wants_modes(self) -> bool:
         return self.modes > 0
