@@ -24,8 +24,10 @@ units per unit); a single data column can be assigned to a probe (``ref_probe``)
 For Buchner's (2002) P1 (t sqrt(g/H), p/(rho g H), H = 0.6 m):
 ``--scale-time 0.24731 --scale-value 5886 --ref-probe P1``.
 
-:func:`design_code_rows` adds the design-code values of ``design_codes.nc`` (written by
-the design-code plugin) when the first run directory has one.
+Plugins add their own tables (the manifest's ``compare`` hook, e.g. the design codes beside the
+simulated force): :func:`plugin_tables` collects them from the first run directory. A plugin whose
+manifest says ``compare_series = false`` keeps its result file out of the series (the design codes'
+file repeats the fluid's face force).
 """
 
 from __future__ import annotations
@@ -91,7 +93,7 @@ class Comparison:
     settings: Settings
     rows: list[Row] = field(default_factory=list)
     series: dict[tuple[str, str], list[Series]] = field(default_factory=dict)
-    design_rows: list[dict] = field(default_factory=list)
+    tables: list = field(default_factory=list)  # CompareTable from the plugins' compare hooks
 
 
 # ------------------------------------------------------------------ metrics on one series
@@ -195,13 +197,20 @@ def series_metrics(s: Series, level: float, st: Settings) -> dict:
 
 
 # ------------------------------------------------------------------ loading
-def run_datasets(run_dir: Path) -> dict[str, "object"]:
-    """The plugin results of a run directory (every *.nc but design_codes.nc), by plugin."""
+def _series_free(plugins) -> set[str]:
+    return {n for n, p in plugins.items() if not p.compare_series}
+
+
+def run_datasets(run_dir: Path, plugins=None) -> dict[str, "object"]:
+    """The plugin results of a run directory (every <plugin>.nc of a plugin whose results are series),
+    by plugin."""
+    from .registry import discover
     from .results import read_dataset
 
+    skip = _series_free(discover() if plugins is None else plugins)
     out = {}
     for p in sorted(Path(run_dir).glob("*.nc")):
-        if p.stem == "design_codes":
+        if p.stem in skip:
             continue
         out[p.stem] = read_dataset(p)
     return out
@@ -239,29 +248,12 @@ def read_reference(path: Path, *, scale_time: float = 1.0, scale_value: float = 
     return out
 
 
-def design_code_rows(run_dir: Path) -> list[dict]:
-    """Rows for the design codes in ``run_dir/design_codes.nc`` (none if absent).
+def dataset_table(ds, title: str):
+    """Every variable of ``ds`` without a time dimension as a row ``{code, value, units, long_name}``
+    (one per entry of a 1-D variable, named ``var[label]``): how a plugin's result file is shown when
+    it has no table of its own."""
+    from .plugin_api import CompareTable
 
-    The design-code plugin's own table (:func:`tsunamicase.design_codes_plugin.design_code_rows`:
-    code, name, force, force_per_width, ratio, simulated_peak, force_units, in_range,
-    warnings) when the file has its layout; otherwise every variable without a time
-    dimension becomes a row ``{code, value, units, long_name}`` (one per entry of a 1-D
-    variable, named ``var[label]``).
-    """
-    path = Path(run_dir) / "design_codes.nc"
-    if not path.is_file():
-        return []
-    try:
-        from .design_codes_plugin import design_code_rows as plugin_rows
-
-        rows = plugin_rows(run_dir)
-        if rows:
-            return rows
-    except ImportError:
-        pass
-    from .results import read_dataset
-
-    ds = read_dataset(path)
     rows = []
     for name, var in ds.data_vars.items():
         if "time" in var.dims or var.dtype.kind not in "fiu":
@@ -275,21 +267,22 @@ def design_code_rows(run_dir: Path) -> list[dict]:
             labels = ds[dim].values if dim in ds.coords else range(var.shape[0])
             for lab, val in zip(labels, var.values):
                 rows.append({"code": f"{name}[{lab}]", "value": float(val), "units": units, "long_name": long})
-    return rows
+    return CompareTable(title, rows, [("code", "code"), ("value", "value"), ("units", "units"),
+                                      ("long_name", "description")])
 
 
-def _design_table(rows: list[dict]) -> tuple[list[str], list[list[str]]]:
-    """Header and cells of the design-code table for either row layout."""
-    if rows and "force" in rows[0]:
-        u = rows[0].get("force_units", "N")
-        head = ["code", "formula", f"design force [{u}]", "per width [N m-1]", f"simulated peak [{u}]",
-                "simulated / code", "in range"]
-        body = [[str(r["code"]), str(r.get("name", "")), _fmt(r["force"]), _fmt(r["force_per_width"]),
-                 _fmt(r.get("simulated_peak", math.nan)), _fmt(r.get("ratio", math.nan)),
-                 "yes" if r.get("in_range", True) else "no: " + str(r.get("warnings", ""))] for r in rows]
-        return head, body
-    head = ["code", "value", "units", "description"]
-    return head, [[str(r["code"]), _fmt(r["value"]), str(r["units"]), str(r["long_name"])] for r in rows]
+def plugin_tables(run_dir: Path, plugins=None) -> list:
+    """The tables the plugins add from ``run_dir`` (their manifests' ``compare`` hooks), in plugin order."""
+    from .registry import discover
+
+    out = []
+    for info in (discover() if plugins is None else plugins).values():
+        out += info.compare_rows(run_dir)
+    return out
+
+
+def _table_cells(t) -> tuple[list[str], list[list[str]]]:
+    return [h for _, h in t.columns], [[_fmt(r.get(k, math.nan)) for k, _ in t.columns] for r in t.rows]
 
 
 # ------------------------------------------------------------------ the comparison
@@ -324,7 +317,7 @@ def compare(run_dirs: list[Path], reference: list[Series] | None = None, probes:
             cmp.rows.append(Row(kind, name, s.run, s.units, m["arrival_s"], level, m["peak"], m["t_peak_s"],
                                 m["peak_filtered"], m["impulse"], rms, m["filtered"]))
     if run_dirs:
-        cmp.design_rows = design_code_rows(run_dirs[0])
+        cmp.tables = plugin_tables(run_dirs[0])
     return cmp
 
 
@@ -360,9 +353,9 @@ def table_markdown(cmp: Comparison) -> str:
     for r in cmp.rows:
         d = r.as_dict()
         lines.append("| " + " | ".join(_fmt(d[k]) for k, _ in COLUMNS) + " |")
-    if cmp.design_rows:
-        head, body = _design_table(cmp.design_rows)
-        lines += ["", "## Design codes (design_codes.nc)", "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for t in cmp.tables:
+        head, body = _table_cells(t)
+        lines += ["", f"## {t.title}", "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
         lines += ["| " + " | ".join(b) + " |" for b in body]
     return "\n".join(lines) + "\n"
 
@@ -373,10 +366,10 @@ def table_text(cmp: Comparison) -> str:
     w = [max(len(h), *(len(b[i]) for b in body)) if body else len(h) for i, h in enumerate(heads)]
     out = ["  ".join(h.ljust(w[i]) for i, h in enumerate(heads))]
     out += ["  ".join(c.ljust(w[i]) for i, c in enumerate(b)) for b in body]
-    if cmp.design_rows:
-        head, body = _design_table(cmp.design_rows)
-        w2 = [max(len(h), *(len(b[i]) for b in body)) for i, h in enumerate(head)]
-        out += ["", "design codes (design_codes.nc):", "  ".join(h.ljust(w2[i]) for i, h in enumerate(head))]
+    for t in cmp.tables:
+        head, body = _table_cells(t)
+        w2 = [max(len(h), *(len(b[i]) for b in body)) if body else len(h) for i, h in enumerate(head)]
+        out += ["", f"{t.title}:", "  ".join(h.ljust(w2[i]) for i, h in enumerate(head))]
         out += ["  ".join(c.ljust(w2[i]) for i, c in enumerate(b)) for b in body]
     out += [""] + [f"* {s}" for s in settings_text(cmp.settings)]
     return "\n".join(out)
@@ -392,12 +385,12 @@ def write_csv(cmp: Comparison, path: Path) -> None:
         for r in cmp.rows:
             d = r.as_dict()
             w.writerow([d[k] for k in keys])
-        if cmp.design_rows:
-            head, body = _design_table(cmp.design_rows)
+        for t in cmp.tables:
+            head, body = _table_cells(t)
             w.writerow([])
-            w.writerow(["design_codes"] + head)
+            w.writerow([t.title] + head)
             for b in body:
-                w.writerow(["design_code"] + b)
+                w.writerow([""] + b)
 
 
 def plot(cmp: Comparison, fig_dir: Path) -> list[Path]:

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.spatial import cKDTree
+from tsunamicase_design_codes.formulas import BoreProperties, cch
 
 from .assembly import Model
 
@@ -187,10 +188,15 @@ def column(dofs: np.ndarray, vals: np.ndarray):
 
 
 def cch_pressure(bore_height: float, rho: float = 1000.0, g: float = 9.81):
-    """CCH (2000) surge load F = 4.5 rho g h^2 b as the hydrostatic-like triangle of a 3h
-    column: p(z) = rho g (3h - z) for 0 <= z <= 3h above the base (resultant at h)."""
+    """The design code's CCH (2000) surge load (``tsunamicase_design_codes``: F = 4.5 rho g h^2 per
+    width, acting h above the base) as the one triangle with that resultant and height: zero at
+    3 x the resultant's height, p(z) = (2F / (3 z_F)^2) (3 z_F - z) = rho g (3h - z) for 0 <= z <= 3h."""
+    load = cch(BoreProperties(h_j=bore_height, v_j=0.0), 1.0, rho, g)
+    top = 3.0 * load.centroid_height
+    slope = 2.0 * load.force_per_width / (top * top)
+
     def p(z):
-        return rho * g * np.clip(3.0 * bore_height - np.asarray(z, float), 0.0, None)
+        return slope * np.clip(top - np.asarray(z, float), 0.0, None)
     return p
 
 

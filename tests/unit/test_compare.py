@@ -112,20 +112,26 @@ def test_reference_csv_scaled(tmp_path):
     assert p1[0].units == "Pa"  # taken from the run
 
 
+def _design_rows(d):
+    """The rows the design-code plugin adds to compare (its manifest's compare hook)."""
+    tables = C.plugin_tables(d)
+    return tables[0].rows if tables else []
+
+
 def test_design_code_rows(tmp_path):
     d = tmp_path / "run"
     d.mkdir()
-    assert C.design_code_rows(d) == []
+    assert _design_rows(d) == []
     ds = xr.Dataset({"force_per_width": (("code",), np.array([1200.0, 3400.0]), {"units": "N m-1",
                                                                               "long_name": "design force"}),
                      "bore_height": ((), 0.3, {"units": "m"})}, coords={"code": ["osu", "cch"]})
     write_dataset(ds, d / "design_codes.nc")
-    rows = C.design_code_rows(d)
+    rows = _design_rows(d)
     assert {"code": "force_per_width[osu]", "value": 1200.0, "units": "N m-1", "long_name": "design force"} in rows
     assert any(r["code"] == "bore_height" for r in rows)
     _run(tmp_path, "run")
     cmp = C.compare([d])
-    assert cmp.design_rows == rows
+    assert cmp.tables[0].rows == rows
     assert "Design codes" in C.table_markdown(cmp)
 
 
@@ -141,7 +147,7 @@ def test_design_code_rows_from_the_plugin_layout(tmp_path):
                      "code_name": (("code",), np.array(["OSU", "FEMA drag"], dtype=object)),
                      "force_peak": ((), 1200.0, {"units": "N m-1"})}, coords={"code": codes})
     write_dataset(ds, d / "design_codes.nc")
-    rows = C.design_code_rows(d)
+    rows = _design_rows(d)
     assert [r["code"] for r in rows] == codes and rows[0]["force"] == 1500.0 and rows[1]["in_range"] is False
     _run(tmp_path, "run")
     cmp = C.compare([d])

@@ -1,4 +1,4 @@
-"""Design-code load formulas (tsunamicase.design_codes) against hand calculations.
+"""Design-code load formulas (tsunamicase_design_codes.formulas) against hand calculations.
 
 Each expected value is worked out in the test with its numbers and units. Unless stated,
 rho = 1000 kg/m3, g = 9.81 m/s2, and the loaded width b = 2.0 m.
@@ -13,8 +13,9 @@ import warnings
 import numpy as np
 import pytest
 
-from tsunamicase import design_codes as dc
-from tsunamicase.design_codes import (
+from tsunamicase_design_codes import formulas as dc
+from tsunamicase_design_codes.load import _profile_force as profile_force
+from tsunamicase_design_codes.formulas import (
     CODES,
     BoreExtractionWarning,
     BoreProperties,
@@ -56,7 +57,7 @@ def _check_consistent(load: CodeLoad, width: float = B) -> None:
     if load.pressure_profile is not None:
         zs = [z for z, _ in load.pressure_profile]
         assert zs == sorted(zs)
-        assert dc._profile_force(load.pressure_profile) == pytest.approx(load.force_per_width, rel=1e-12)
+        assert profile_force(load.pressure_profile) == pytest.approx(load.force_per_width, rel=1e-12)
 
 
 # --------------------------------------------------------------------------------------
@@ -350,7 +351,7 @@ def test_fema_cd_every_integer_in_its_bin(ratio, no_warnings):
 def test_fema_cd_below_table_warns():
     with pytest.warns(DesignCodeRangeWarning, match="below the FEMA P-55 C_d table") as rec:
         assert fema_drag_coefficient(0.5) == 1.25
-    assert rec[0].filename == __file__  # attributed to the caller, not to design_codes.py
+    assert rec[0].filename == __file__  # attributed to the caller, not to the design-code modules
 
 
 def test_fema_drag_narrow_face_warns_and_records():
@@ -523,10 +524,11 @@ def test_pressure_at():
 
 
 def test_registry_keys_and_uniform_signature():
-    assert set(CODES) == {
-        "fema_hydrostatic", "fema_drag", "cross", "cross_dry", "osu", "asakura", "fujima",
-        "ocadi", "cch", "usace", "okada", "okada_breaking", "hiroi",
-    }
+    # the names a case may request are the formulas table's, listed nowhere else
+    from typing import get_args
+
+    from tsunamicase_design_codes.options import CodeName
+    assert list(get_args(CodeName)) == list(CODES) and len(CODES) == 13
     for key, fn in CODES.items():
         params = list(inspect.signature(fn).parameters.values())
         assert [p.name for p in params[:4]] == ["bore", "width", "rho", "g"], key

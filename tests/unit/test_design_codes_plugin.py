@@ -16,14 +16,9 @@ import xarray as xr
 import yaml
 
 from tsunamicase.caseio import load_text
-from tsunamicase.design_codes_plugin import (
-    DesignCodesPlugin,
-    design_code_rows,
-    design_code_table,
-    extract_face_bore,
-    face_geometry,
-    select_instruments,
-)
+from tsunamicase_design_codes.face import extract_face_bore, face_geometry, select_instruments
+from tsunamicase_design_codes.plugin import DesignCodesPlugin
+from tsunamicase_design_codes.table import design_code_rows, design_code_table
 from tsunamicase.plan import make_plan
 from tsunamicase.plugin_api import PluginError, RunContext
 from tsunamicase.results import read_dataset, variable, write_dataset
