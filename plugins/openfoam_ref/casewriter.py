@@ -26,16 +26,16 @@ pressure above the local atmospheric pressure, which is 0 in still air and
 
 from __future__ import annotations
 
-import json
 import math
-from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
 
 from . import mesh as M
 from . import waves as W
+from .caseinfo import CaseInfo
 from .checks import _opt, check_scene, inlet_depth
+from .options import cell_size, cells_per_dp
 from .foamdict import Dimensions, Quoted, Uniform, write_foam_file
 from .solitary_inlet import write_solitary_inlet
 
@@ -44,37 +44,9 @@ AIR_NU = 1.48e-5
 DIMLESS = Dimensions([0, 0, 0, 0, 0, 0, 0])
 
 
-@dataclass
-class CaseInfo:
-    """What the runner and the parser need to know about a written case."""
-
-    dim: int
-    thickness: float | None
-    h: float
-    mesh_kind: str
-    t_end: float
-    output_interval: float
-    rho_water: float
-    rho_air: float
-    g: float
-    probes: list[dict] = field(default_factory=list)  # per scene probe: name, samples [(fo, col, w)], z
-    gauges: list[dict] = field(default_factory=list)  # per gauge: name, col, z_loc, still_level
-    surfaces: list[dict] = field(default_factory=list)  # per surface label: how its force is formed
-    front: dict | None = None  # surge-front sampling: axis, along (per column), start
-    n_cells: int = 0
-    wave: dict | None = None  # the inlet wave: patch, x, kind, model (and why), height, period, depth
-
-    def save(self, case_dir: Path) -> None:
-        (Path(case_dir) / "tsunamicase.json").write_text(json.dumps(asdict(self), indent=1))
-
-    @classmethod
-    def load(cls, case_dir: Path) -> "CaseInfo":
-        return cls(**json.loads((Path(case_dir) / "tsunamicase.json").read_text()))
-
-
 # ------------------------------------------------------------------ dictionaries
 def control_dict(scene, options: dict, functions: dict | None = None) -> dict:
-    h = scene.dp / float(_opt(options, "cells_per_dp", 1.0))
+    h = cell_size(scene.dp, cells_per_dp(options))
     hmax = max(scene.max_water_depth(), h)
     dt0 = min(scene.output_interval, 0.05 * h / math.sqrt(scene.g * hmax))
     d = {
@@ -234,7 +206,7 @@ def write_case(scene, case_dir: Path, options: dict) -> tuple[CaseInfo, M.Grid]:
     write_foam_file(case_dir / "constant" / "g", {"dimensions": Dimensions([0, 1, -2, 0, 0, 0, 0]),
                                                   "value": [0.0, 0.0, -float(scene.g)]},
                     cls="uniformDimensionedVectorField", obj="g", location="constant")
-    kind, grid = M.write_mesh(case_dir, scene, float(_opt(options, "cells_per_dp", 1.0)),
+    kind, grid = M.write_mesh(case_dir, scene, cells_per_dp(options),
                               str(_opt(options, "mesh", "auto")))
     write_foam_file(case_dir / "system" / "setFieldsDict", set_fields_dict(scene, grid), obj="setFieldsDict",
                     location="system")

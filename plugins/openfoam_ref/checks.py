@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import waves as W
+from .options import cell_size, cells_per_dp
 
 
 def _opt(options: dict, key: str, default):
@@ -86,7 +87,7 @@ def check_scene(scene, options: dict) -> list[tuple[str, str]]:
         problems.append((key + ".x0", f"no still water at the inlet x0 = {x0} m (the OpenFOAM inlet needs water)"))
     else:
         depth = level - float(scene.bed_z(np.array([x0]))[0])
-        h_cell = scene.dp / float(_opt(options, "cells_per_dp", 1.0))
+        h_cell = cell_size(scene.dp, cells_per_dp(options))
         if abs(depth - w.depth) > max(0.5 * h_cell, 0.01 * w.depth):
             problems.append((key + ".depth", f"{w.depth} m, but the water at the inlet x0 = {x0} m is {depth:.4g} m "
                              "deep (still level minus bed): the OpenFOAM inlet imposes the wave over that column"))

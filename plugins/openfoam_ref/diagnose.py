@@ -27,7 +27,8 @@ from pathlib import Path
 import numpy as np
 
 from . import casewriter as cw
-from .foamdict import Dimensioned, Dimensions, Uniform, read_foam_file, read_list_file, write_foam_file
+from .foamdict import Dimensioned, Dimensions, Uniform, read_foam_file, write_foam_file
+from .foamlists import read_list_file
 from .runner import foam_env
 
 L, HGT, T = 0.6, 0.6, 0.02

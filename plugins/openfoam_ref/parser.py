@@ -31,7 +31,7 @@ import xarray as xr
 
 from tsunamicase.results import variable
 
-from .casewriter import CaseInfo
+from .caseinfo import CaseInfo
 
 _STEP = re.compile(r"^Time = ", re.M)
 

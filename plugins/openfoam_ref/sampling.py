@@ -4,7 +4,7 @@
 cell centres of every pressure probe (:func:`_bracket_2d`, :func:`_bracket_3d`,
 :func:`_cell_weights`), the alpha.water columns of the gauges and the surge front, and
 the forces objects of planar surfaces; it rewrites controlDict with the patchProbes,
-probes and forces objects and saves the plan (``tsunamicase.json``, :class:`casewriter.CaseInfo`)
+probes and forces objects and saves the plan (``tsunamicase.json``, :class:`caseinfo.CaseInfo`)
 that :mod:`parser` reads. The pressure convention is in :mod:`casewriter`.
 """
 
@@ -15,7 +15,8 @@ from pathlib import Path
 import numpy as np
 
 from . import mesh as M
-from .casewriter import CaseInfo, control_dict
+from .caseinfo import CaseInfo
+from .casewriter import control_dict
 from .foamdict import Quoted, write_foam_file
 
 

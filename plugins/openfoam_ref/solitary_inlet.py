@@ -9,16 +9,12 @@ module writes the tables it reads (:func:`write_solitary_inlet`, called by
 from __future__ import annotations
 
 from pathlib import Path
-from typing import TYPE_CHECKING
-
 import numpy as np
 
 from . import mesh as M
 from . import waves as W
-from .foamdict import write_raw_list
-
-if TYPE_CHECKING:
-    from .casewriter import CaseInfo
+from .caseinfo import CaseInfo
+from .foamlists import write_raw_list
 
 
 def write_solitary_inlet(case_dir: Path, scene, info: CaseInfo) -> None:

@@ -3,7 +3,7 @@
 :func:`stream_function` solves Rienecker & Fenton's (1981) equations (Fenton 1988) for a
 wave of height H, period T and depth h and returns a :class:`StreamFunctionWave` with the
 ``Bjs``/``Ejs`` coefficients v1912's ``streamFunction`` model reads. It starts from the core's
-linear dispersion relation (:func:`tsunamicase.waves_check.dispersion_k`); the highest steady
+linear dispersion relation (:func:`tsunamicase.dispersion.dispersion_k`); the highest steady
 wave it stops at (:func:`breaking_height`, Fenton 1990) lives here, so :mod:`waves` builds on
 this module.
 """
@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from tsunamicase.waves_check import dispersion_k
+from tsunamicase.dispersion import dispersion_k
 
 
 def breaking_height(period: float, depth: float, g: float = 9.81) -> float:

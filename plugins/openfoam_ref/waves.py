@@ -40,7 +40,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from tsunamicase.waves_check import dispersion_k
+from tsunamicase.dispersion import dispersion_k
 
 from .streamfunction import StreamFunctionWave, breaking_height, stream_function
 

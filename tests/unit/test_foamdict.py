@@ -15,8 +15,8 @@ import numpy as np
 import pytest
 
 from tsunamicase_openfoam.foamdict import (Dimensioned, Dimensions, FoamParseError, Nonuniform, Quoted, Uniform,
-                                           dumps, foam_file_text, loads, read_foam_file, read_list_file,
-                                           write_foam_file)
+                                           dumps, foam_file_text, loads, read_foam_file, write_foam_file)
+from tsunamicase_openfoam.foamlists import read_list_file
 from tsunamicase_openfoam import casewriter
 
 openfoam = pytest.mark.openfoam

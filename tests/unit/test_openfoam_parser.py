@@ -16,7 +16,7 @@ import pytest
 from tsunamicase.caseio import load_case
 from tsunamicase.results import VARIABLES
 from tsunamicase.scene import resolve
-from tsunamicase_openfoam.casewriter import CaseInfo
+from tsunamicase_openfoam.caseinfo import CaseInfo
 from tsunamicase_openfoam.parser import output_times, parse_case, read_series
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "openfoam"

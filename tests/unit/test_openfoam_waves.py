@@ -36,7 +36,8 @@ from tsunamicase_openfoam import checks
 from tsunamicase_openfoam import mesh as M
 from tsunamicase_openfoam import streamfunction as SF
 from tsunamicase_openfoam import waves as W
-from tsunamicase_openfoam.foamdict import dumps, loads, read_foam_file, read_raw_list, write_raw_list
+from tsunamicase_openfoam.foamdict import dumps, loads, read_foam_file
+from tsunamicase_openfoam.foamlists import read_raw_list, write_raw_list
 
 ROOT = Path(__file__).resolve().parents[2]
 CASES = ROOT / "cases"
