@@ -12,7 +12,7 @@ import numpy as np
 import xarray as xr
 
 from tsunamicase.plugin_api import Plugin, PluginError
-from tsunamicase.schema_fem import FemOptions
+from tsunamicase_fem.options import FemOptions
 
 from . import __version__
 from .coupling import (design_patterns, fluid_loading, frame_for, probes_from_csv, probes_from_dataset,
@@ -22,7 +22,7 @@ from .loads import triangular_pulse
 from .modal import modes as modal_modes
 from .modal import static as static_solve
 from .model import build
-from .transient import element_stresses, run_transient
+from .transient import Monitor, TransientOptions, element_stresses, run_transient
 
 
 def _var(dims, data, units, long_name, **kw):
@@ -89,11 +89,11 @@ class FEMPlugin(Plugin):
             duration = resp.duration or loading.duration or scene.t_end
             interval = resp.output_interval or scene.output_interval
             interval = self._check_output(model, duration, interval, opts, log)
-            res = run_transient(model, loading.loads, duration, interval, dt=opts.dt, alpha=alpha, beta=beta,
-                                safety=opts.safety, power_iters=opts.power_iterations,
-                                output_nodes=self._out_nodes(resp, model, opts), stresses=opts.stresses,
-                                progress=lambda d, tot: ctx.progress(d, tot, f"t = {d:.4g} s"),
-                                stop=ctx.stop_requested, log=log, bound=opts.dt_bound, threads=ctx.threads)
+            res = run_transient(model, loading.loads, duration, interval, TransientOptions(
+                dt=opts.dt, alpha=alpha, beta=beta, safety=opts.safety, power_iters=opts.power_iterations,
+                output_nodes=self._out_nodes(resp, model, opts), stresses=opts.stresses, bound=opts.dt_bound,
+                threads=ctx.threads), Monitor(progress=lambda d, tot: ctx.progress(d, tot, f"t = {d:.4g} s"),
+                                              stop=ctx.stop_requested, log=log))
             self._transient_vars(ds, model, res, opts)
             attrs.update(n_steps=res.n_steps, status=res.status, dt=res.dt, load=loading.description,
                          dt_critical_element=res.steps_info["dt_element"],

@@ -7,6 +7,7 @@ import logging
 import math
 import time as _time
 from dataclasses import dataclass, field
+from typing import Callable
 
 import numpy as np
 
@@ -80,25 +81,108 @@ def choose_step(model: Model, requested: float | None, alpha: float, beta: float
     return requested, info
 
 
-def run_transient(model: Model, load: LoadSet, duration: float, output_interval: float, *, dt: float | None = None,
-                  alpha: float = 0.0, beta: float = 0.0, safety: float = 0.9, guard: bool = True,
-                  power_iters: int = 300, output_nodes: np.ndarray | None = None, stresses: bool = True,
-                  progress=None, stop=None, log=None, blowup: float | None = None,
-                  bound: str = "element", threads: int | None = None) -> TransientResult:
-    """Integrate from rest over ``duration`` [s], recording every ``output_interval`` [s].
+@dataclass(frozen=True)
+class TransientOptions:
+    """How a transient run steps and what it records.
 
-    ``threads`` > 1 computes the element forces on that many numba threads."""
-    log = log or log_
+    dt: the requested step [s] (None: ``safety`` x the critical step); alpha, beta: Rayleigh
+    damping; guard: reduce a requested step above the stable one (False: tests only); power_iters,
+    bound: how the critical step is found (:func:`choose_step`); output_nodes: the nodes whose
+    displacements are kept (None: all); stresses: record element stresses; blowup: displacement
+    [m] taken as divergence (None: 1000 x the model's size); threads: > 1 computes the element
+    forces on that many numba threads."""
+
+    dt: float | None = None
+    alpha: float = 0.0
+    beta: float = 0.0
+    safety: float = 0.9
+    guard: bool = True
+    power_iters: int = 300
+    bound: str = "element"
+    output_nodes: np.ndarray | None = None
+    stresses: bool = True
+    blowup: float | None = None
+    threads: int | None = None
+
+
+@dataclass
+class Monitor:
+    """What the caller sees of a running analysis: ``progress(done, total)``, ``stop() -> bool``, a logger."""
+
+    progress: Callable | None = None
+    stop: Callable | None = None
+    log: logging.Logger | None = None
+
+
+class _Record:
+    """The outputs of a run, one row per output time."""
+
+    def __init__(self, model: Model, out_nodes: np.ndarray, nt: int, stresses: bool):
+        ns, nb = len(model.Ks), len(model.Kb)
+        self.model, self.out_nodes, self.stresses = model, out_nodes, stresses
+        self.fixed_idx = np.nonzero(model.fixed)[0]
+        self.rec = {
+            "time": np.zeros(nt), "u": np.zeros((nt, len(out_nodes), 3)), "top": np.zeros((nt, ns, 3)),
+            "bot": np.zeros((nt, ns, 3)), "smax": np.zeros((nt, ns + nb)), "ke": np.zeros(nt), "se": np.zeros(nt),
+            "w": np.zeros(nt), "r": np.zeros((nt, 3)), "f": np.zeros((nt, 3)),
+        }
+
+    def __call__(self, k, t, work, u, vh, vh_prev, fext):
+        model, rec = self.model, self.rec
+        nn, ndof = model.mesh.n_nodes, model.ndof
+        rec["time"][k] = t
+        rec["u"][k] = u.reshape(nn, 6)[self.out_nodes, :3]
+        if self.stresses:
+            a, b, c = element_stresses(model, u)
+            rec["top"][k], rec["bot"][k], rec["smax"][k] = a, b, c
+        v = 0.5 * (vh + vh_prev)
+        rec["ke"][k] = 0.5 * float(np.sum(model.mass * v * v * (~model.fixed)))
+        fu = internal_force(model, u)
+        rec["se"][k] = 0.5 * float(u @ fu)
+        rec["w"][k] = work
+        react = np.zeros(ndof)
+        react[self.fixed_idx] = fu[self.fixed_idx] - fext[self.fixed_idx]
+        rec["r"][k] = react.reshape(nn, 6)[:, :3].sum(axis=0)
+        rec["f"][k] = fext.reshape(nn, 6)[:, :3].sum(axis=0)
+
+    def result(self, keep: int, **kw) -> TransientResult:
+        rec = self.rec
+        return TransientResult(
+            time=rec["time"][:keep], displacement=rec["u"][:keep], stress_top=rec["top"][:keep],
+            stress_bottom=rec["bot"][:keep], stress_max_principal=rec["smax"][:keep], kinetic=rec["ke"][:keep],
+            strain=rec["se"][:keep], work=rec["w"][:keep], reaction=rec["r"][:keep], load_total=rec["f"][:keep],
+            **kw)
+
+
+def _element_kernel(model: Model, threads: int | None):
+    """The explicit kernel: serial, or the element forces on ``threads`` numba threads."""
+    if threads is None or threads <= 1:
+        return advance
+    import numba
+
+    numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
+    bufs, bufb = np.zeros((len(model.Ks), 24)), np.zeros((len(model.Kb), 12))
+
+    def kernel(*a):
+        return advance_threads(*a, bufs, bufb)
+    return kernel
+
+
+def run_transient(model: Model, load: LoadSet, duration: float, output_interval: float,
+                  options: TransientOptions = TransientOptions(), monitor: Monitor | None = None) -> TransientResult:
+    """Integrate from rest over ``duration`` [s], recording every ``output_interval`` [s] (central
+    differences, the explicit kernel of :mod:`explicit`)."""
+    o, mon = options, monitor or Monitor()
+    log = mon.log or log_
     t_wall = _time.perf_counter()
-    step, info = choose_step(model, dt, alpha, beta, safety, guard, power_iters, log, bound)
+    step, info = choose_step(model, o.dt, o.alpha, o.beta, o.safety, o.guard, o.power_iters, log, o.bound)
     n_sub = max(1, math.ceil(output_interval / step - 1e-9))
     step = output_interval / n_sub
     n_out = max(1, math.ceil(duration / output_interval - 1e-9))
     log.info("fem: %d elements, %d DOFs, dt = %.4g s (critical %.4g s by elements, %.4g s by power iteration), "
              "%d steps", model.n_elements, model.ndof, step, info["dt_element"], info["dt_power"], n_sub * n_out)
     nn = model.mesh.n_nodes
-    out_nodes = np.arange(nn) if output_nodes is None else np.asarray(output_nodes)
-    ns, nb = len(model.Ks), len(model.Kb)
+    out_nodes = np.arange(nn) if o.output_nodes is None else np.asarray(o.output_nodes)
     ndof = model.ndof
     minv = np.where(model.fixed, 0.0, 1.0 / model.mass)
     u = np.zeros(ndof)
@@ -109,47 +193,15 @@ def run_transient(model: Model, load: LoadSet, duration: float, output_interval:
     vh[:] = 0.5 * step * minv * fext
     vh_prev[:] = -vh
     size = float(np.ptp(model.mesh.nodes, axis=0).max())
-    blowup = blowup if blowup is not None else 1e3 * max(size, 1.0)
-    nt = n_out + 1
-    rec = {
-        "time": np.zeros(nt), "u": np.zeros((nt, len(out_nodes), 3)), "top": np.zeros((nt, ns, 3)),
-        "bot": np.zeros((nt, ns, 3)), "smax": np.zeros((nt, ns + nb)), "ke": np.zeros(nt), "se": np.zeros(nt),
-        "w": np.zeros(nt), "r": np.zeros((nt, 3)), "f": np.zeros((nt, 3)),
-    }
-    fixed_idx = np.nonzero(model.fixed)[0]
-
-    def record(k, t, work):
-        rec["time"][k] = t
-        rec["u"][k] = u.reshape(nn, 6)[out_nodes, :3]
-        if stresses:
-            a, b, c = element_stresses(model, u)
-            rec["top"][k], rec["bot"][k], rec["smax"][k] = a, b, c
-        v = 0.5 * (vh + vh_prev)
-        rec["ke"][k] = 0.5 * float(np.sum(model.mass * v * v * (~model.fixed)))
-        fu = internal_force(model, u)
-        rec["se"][k] = 0.5 * float(u @ fu)
-        rec["w"][k] = work
-        react = np.zeros(ndof)
-        react[fixed_idx] = fu[fixed_idx] - fext[fixed_idx]
-        rec["r"][k] = react.reshape(nn, 6)[:, :3].sum(axis=0)
-        rec["f"][k] = fext.reshape(nn, 6)[:, :3].sum(axis=0)
-
+    blowup = o.blowup if o.blowup is not None else 1e3 * max(size, 1.0)
+    record = _Record(model, out_nodes, n_out + 1, o.stresses)
     t, work = 0.0, 0.0
-    record(0, 0.0, 0.0)
+    record(0, 0.0, 0.0, u, vh, vh_prev, fext)
     status, message, done = "completed", "", 0
-    if threads is not None and threads > 1:
-        import numba
-
-        numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
-        bufs, bufb = np.zeros((ns, 24)), np.zeros((nb, 12))
-
-        def kernel(*a):
-            return advance_threads(*a, bufs, bufb)
-    else:
-        kernel = advance
-    for k in range(1, nt):
+    kernel = _element_kernel(model, o.threads)
+    for k in range(1, n_out + 1):
         t_new, work = kernel(n_sub, t, step, u, vh, vh_prev, fext, fint, work, model.Ks, model.dofs_s, model.Kb,
-                             model.dofs_b, minv, alpha, beta, load.times, load.values, load.gptr, load.gidx,
+                             model.dofs_b, minv, o.alpha, o.beta, load.times, load.values, load.gptr, load.gidx,
                              load.gval)
         t = k * output_interval
         umax = float(np.abs(u).max()) if ndof else 0.0
@@ -160,17 +212,12 @@ def run_transient(model: Model, load: LoadSet, duration: float, output_interval:
                        f"{bad // 6} DOF {bad % 6} at t = {t:.6g} s (dt = {step:.4g} s)")
             log.error("fem diverged: %s", message)
             break
-        record(k, t, work)
+        record(k, t, work, u, vh, vh_prev, fext)
         done = k
-        if progress is not None:
-            progress(t, n_out * output_interval)
-        if stop is not None and stop():
+        if mon.progress is not None:
+            mon.progress(t, n_out * output_interval)
+        if mon.stop is not None and mon.stop():
             status = "interrupted"
             break
-    keep = done + 1
-    return TransientResult(
-        time=rec["time"][:keep], displacement=rec["u"][:keep], stress_top=rec["top"][:keep],
-        stress_bottom=rec["bot"][:keep], stress_max_principal=rec["smax"][:keep], kinetic=rec["ke"][:keep],
-        strain=rec["se"][:keep], work=rec["w"][:keep], reaction=rec["r"][:keep], load_total=rec["f"][:keep],
-        dt=step, n_steps=done * n_sub, status=status, message=message, steps_info=info,
-        wall_time_s=_time.perf_counter() - t_wall)
+    return record.result(done + 1, dt=step, n_steps=done * n_sub, status=status, message=message, steps_info=info,
+                         wall_time_s=_time.perf_counter() - t_wall)

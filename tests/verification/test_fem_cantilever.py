@@ -14,6 +14,8 @@ import math
 import numpy as np
 import pytest
 
+from tests.helpers.targets import tolerance
+
 from tsunamicase_fem.assembly import build_model
 from tsunamicase_fem.bcs import fixed_mask, named_sets
 from tsunamicase_fem.explicit import LoadSet, critical_step, rayleigh
@@ -21,7 +23,7 @@ from tsunamicase_fem.loads import column, pressure_pattern
 from tsunamicase_fem.materials import Material, ShellSection
 from tsunamicase_fem.mesh import rectangle
 from tsunamicase_fem.modal import modes, static
-from tsunamicase_fem.transient import run_transient
+from tsunamicase_fem.transient import TransientOptions, run_transient
 
 # the module-scoped run is computed once: its tests go to one xdist worker (pyproject: --dist loadgroup)
 pytestmark = pytest.mark.xdist_group("fem_cantilever")
@@ -63,7 +65,8 @@ def undamped(strip):
 def test_peak_is_twice_static_and_matches_modal_superposition(strip, undamped):
     mod, load, tip, us, freqs, shapes, f = strip
     x = _tip(undamped, tip)
-    assert abs(x.max() / (2 * us) - 1) < 0.02        # measured +1.0 % (the higher modes add to mode 1)
+    # measured +1.0 % (the higher modes add to mode 1)
+    assert abs(x.max() / (2 * us) - 1) < tolerance("cantilever_peak")
     # the same discrete model by modal superposition (all 6 lowest modes; the rest static)
     w = 2 * np.pi * freqs
     t = undamped.time
@@ -98,7 +101,7 @@ def test_damping_ratio_from_logarithmic_decrement(strip, kind, freqs_factor):
     alpha, beta = rayleigh(zeta, [freqs[0] * k for k in freqs_factor], kind)
     T1 = 1.0 / freqs[0]
     n_per = 12 if kind == "mass" else 6
-    res = run_transient(mod, load, n_per * T1, T1 / 40, alpha=alpha, beta=beta, power_iters=0)
+    res = run_transient(mod, load, n_per * T1, T1 / 40, TransientOptions(alpha=alpha, beta=beta, power_iters=0))
     y = _tip(res, tip) - us
     peaks = [y[i] for i in range(1, len(y) - 1) if y[i] > y[i - 1] and y[i] >= y[i + 1] and y[i] > 0]
     delta = np.log(peaks[0] / peaks[-1]) / (len(peaks) - 1)
@@ -112,13 +115,14 @@ def test_critical_step_guard(strip, caplog):
     info = critical_step(mod, power_iters=2000)
     dt_crit = info["dt_power"]                 # the estimate of the true limit (from above)
     assert info["dt_element"] <= dt_crit       # Irons: the element bound is on the safe side
-    raw = run_transient(mod, load, 4200 * dt_crit, 210 * dt_crit, dt=1.05 * dt_crit, guard=False, power_iters=0)
+    raw = run_transient(mod, load, 4200 * dt_crit, 210 * dt_crit, TransientOptions(dt=1.05 * dt_crit, guard=False,
+                                                                                 power_iters=0))
     assert raw.status == "diverged" and math.isclose(raw.dt, 1.05 * dt_crit)   # measured: within 200 steps
     assert "at node" in raw.message
-    ok = run_transient(mod, load, 4000 * dt_crit, 200 * dt_crit, dt=0.98 * info["dt_element"], guard=False,
-                       power_iters=0)
+    ok = run_transient(mod, load, 4000 * dt_crit, 200 * dt_crit, TransientOptions(dt=0.98 * info["dt_element"],
+                                                                                guard=False, power_iters=0))
     assert ok.status == "completed" and np.abs(ok.displacement).max() < 3 * abs(us)
     with caplog.at_level(logging.WARNING):
-        guarded = run_transient(mod, load, 4000 * dt_crit, 200 * dt_crit, dt=1.05 * dt_crit)
+        guarded = run_transient(mod, load, 4000 * dt_crit, 200 * dt_crit, TransientOptions(dt=1.05 * dt_crit))
     assert guarded.status == "completed" and guarded.dt < dt_crit
     assert any("reduced" in r.message for r in caplog.records)
