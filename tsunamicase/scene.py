@@ -17,7 +17,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .caseio import CaseError, LoadedCase
+from .sections import plugin_requests
 from .structures import GeometryError, SceneStructure, build_structure, tank_structure
+from .waves_check import check_wave
 
 
 @dataclass
@@ -152,53 +154,83 @@ def _inside(p, lo, hi, tol):
     return bool(np.all(p >= lo - tol) and np.all(p <= hi + tol))
 
 
-def _resolve(case, problems, warns) -> Scene:
-    s = case.spec
-    dim = s.dimension
-    dp = s.resolution.dp
-    tol = 1e-9 * max(1.0, dp)
-    tank = None
-    lo = hi = None
+@dataclass
+class _Resolving:
+    """What the steps of :func:`_resolve` share: the case, the tank, the bed and the problems found."""
+
+    case: LoadedCase
+    problems: list
+    warns: list
+    lo: np.ndarray | None = None
+    hi: np.ndarray | None = None
+    tank: SceneStructure | None = None
+    bed: np.ndarray | None = None
+
+    @property
+    def s(self):
+        return self.case.spec
+
+    @property
+    def dim(self) -> int:
+        return self.s.dimension
+
+    @property
+    def dp(self) -> float:
+        return self.s.resolution.dp
+
+    @property
+    def tol(self) -> float:
+        return 1e-9 * max(1.0, self.dp)
+
+    def bed_z(self, x):
+        x = np.asarray(x, float)
+        floor = self.lo[-1] if self.lo is not None else 0.0
+        if self.bed is None:
+            return np.full(x.shape, floor)
+        return np.maximum(np.interp(x, self.bed[:, 0], self.bed[:, 1]), floor)
+
+
+def _resolve_tank(r: _Resolving) -> int | None:
+    """The tank (r.lo, r.hi, r.tank), the periodic axis, the time and the bed."""
+    s, dim, dp = r.s, r.dim, r.dp
     if s.domain is not None:
-        lo = _vec(s.domain.tank.min, dim, "domain.tank.min", "the tank corner")
-        hi = _vec(s.domain.tank.max, dim, "domain.tank.max", "the tank corner")
+        lo = r.lo = _vec(s.domain.tank.min, dim, "domain.tank.min", "the tank corner")
+        hi = r.hi = _vec(s.domain.tank.max, dim, "domain.tank.max", "the tank corner")
         n_axis = (hi - lo) / dp
         if np.any(n_axis > MAX_CELLS_PER_AXIS):
             raise GeometryError("domain.tank", f"the tank spans {n_axis.max():.3g} particle spacings along an axis; "
                                 f"at most {MAX_CELLS_PER_AXIS:.0e} are supported (check the units: metres)")
-        tank = tank_structure(lo, hi)
+        r.tank = tank_structure(lo, hi)
         for d in range(dim - 1):  # the particle lattice starts at the tank's min corner; the roof is open
             frac = n_axis[d] - math.floor(n_axis[d] + 1e-9)
             if 1e-6 < frac < 1 - 1e-6:
                 axis = "xyz"[d] if dim == 3 else "x"
-                warns.append(("domain.tank.max", f"the tank's {axis} extent ({hi[d] - lo[d]:.6g} m) is "
-                              f"{n_axis[d]:.4g} dp, not a whole number: the SPH particle lattice puts its "
-                              f"{axis}-max wall up to dp/2 ({0.5 * dp:.3g} m) from {hi[d]:.6g} m"))
+                r.warns.append(("domain.tank.max", f"the tank's {axis} extent ({hi[d] - lo[d]:.6g} m) is "
+                                f"{n_axis[d]:.4g} dp, not a whole number: the SPH particle lattice puts its "
+                                f"{axis}-max wall up to dp/2 ({0.5 * dp:.3g} m) from {hi[d]:.6g} m"))
     periodic = None
     if s.domain is not None and s.domain.periodic is not None:
         periodic = {"x": 0, "y": 1}[s.domain.periodic]
         if periodic == 1 and dim == 2:
-            problems.append(("domain.periodic", "axis y needs dimension 3"))
+            r.problems.append(("domain.periodic", "axis y needs dimension 3"))
     if s.time.output_interval > s.time.end:
-        problems.append(("time.output_interval", f"must not exceed time.end ({s.time.end} s)"))
+        r.problems.append(("time.output_interval", f"must not exceed time.end ({s.time.end} s)"))
+    r.bed = np.asarray(s.bathymetry.profile, float) if s.bathymetry is not None else None
+    if r.bed is not None and r.lo is not None:
+        if r.bed[:, 0].min() > r.lo[0] + r.tol or r.bed[:, 0].max() < r.hi[0] - r.tol:
+            r.warns.append(("bathymetry.profile", "the profile does not span the tank; it is held flat beyond its "
+                            "ends"))
+    return periodic
 
-    bed = np.asarray(s.bathymetry.profile, float) if s.bathymetry is not None else None
-    if bed is not None and lo is not None:
-        if bed[:, 0].min() > lo[0] + tol or bed[:, 0].max() < hi[0] - tol:
-            warns.append(("bathymetry.profile", "the profile does not span the tank; it is held flat beyond its ends"))
 
-    def bed_z(x):
-        x = np.asarray(x, float)
-        floor = lo[-1] if lo is not None else 0.0
-        if bed is None:
-            return np.full(x.shape, floor)
-        return np.maximum(np.interp(x, bed[:, 0], bed[:, 1]), floor)
-
+def _resolve_water(r: _Resolving):
+    """(blocks, still water) of the case, each checked against the tank and the bed."""
+    lo, hi, tol, problems = r.lo, r.hi, r.tol, r.problems
     blocks, still = [], []
-    for i, w in enumerate(s.water):
+    for i, w in enumerate(r.s.water):
         if w.block is not None:
-            blo = _vec(w.block.min, dim, f"water.{i}.block.min", "the block corner")
-            bhi = _vec(w.block.max, dim, f"water.{i}.block.max", "the block corner")
+            blo = _vec(w.block.min, r.dim, f"water.{i}.block.min", "the block corner")
+            bhi = _vec(w.block.max, r.dim, f"water.{i}.block.max", "the block corner")
             if not (_inside(blo, lo, hi, tol) and _inside(bhi, lo, hi, tol)):
                 problems.append((f"water.{i}.block", f"water block {blo.tolist()}..{bhi.tolist()} lies outside "
                                  f"the tank {lo.tolist()}..{hi.tolist()}"))
@@ -214,160 +246,194 @@ def _resolve(case, problems, warns) -> Scene:
                 problems.append((f"water.{i}.still", f"x range {x0}..{x1} m must lie inside the tank "
                                  f"{lo[0]}..{hi[0]} m"))
             xs = np.linspace(x0, x1, 200)
-            if np.all(bed_z(xs) >= st.level):
+            if np.all(r.bed_z(xs) >= st.level):
                 problems.append((f"water.{i}.still.level", "the bed lies above this level everywhere: no water"))
             still.append((float(st.level), float(x0), float(x1)))
+    return blocks, still
 
+
+def _resolve_structures(r: _Resolving) -> list[SceneStructure]:
+    lo, hi, dp = r.lo, r.hi, r.dp
     structures = []
-    for i, st in enumerate(s.structures):
+    for i, st in enumerate(r.s.structures):
         try:
-            ss = build_structure(st, i, dim, lo, hi, bed_z, case.base_dir)
+            ss = build_structure(st, i, r.dim, lo, hi, r.bed_z, r.case.base_dir)
         except GeometryError as exc:
-            problems.append((exc.key, str(exc)))
+            r.problems.append((exc.key, str(exc)))
             continue
         if ss.kind is not None and lo is None:
-            problems.append((f"structures.{i}", "a structure in the flow needs domain.tank"))
+            r.problems.append((f"structures.{i}", "a structure in the flow needs domain.tank"))
         elif ss.kind is not None and not (_inside(ss.lo, lo, hi, 1e-6) and _inside(ss.hi, lo, hi, 1e-6)):
-            problems.append((f"structures.{i}.{ss.kind}", f"structure '{st.name}' extends outside the domain "
-                             f"{lo.tolist()}..{hi.tolist()} (its bounds {np.round(ss.lo, 6).tolist()}.."
-                             f"{np.round(ss.hi, 6).tolist()})"))
+            r.problems.append((f"structures.{i}.{ss.kind}", f"structure '{st.name}' extends outside the domain "
+                               f"{lo.tolist()}..{hi.tolist()} (its bounds {np.round(ss.lo, 6).tolist()}.."
+                               f"{np.round(ss.hi, 6).tolist()})"))
         if ss.kind is not None and ss.min_size < 10 * dp:
-            warns.append((f"structures.{i}", f"dp = {dp} m is coarser than a tenth of the smallest dimension of "
-                          f"'{st.name}' ({ss.min_size:.4g} m): fewer than 10 particles across it"))
+            r.warns.append((f"structures.{i}", f"dp = {dp} m is coarser than a tenth of the smallest dimension of "
+                            f"'{st.name}' ({ss.min_size:.4g} m): fewer than 10 particles across it"))
         structures.append(ss)
+    return structures
 
-    by_name = {ss.name: ss for ss in structures}
-    if tank is not None:
-        by_name.setdefault("tank", tank)
 
-    probes = PressureProbes(position=np.zeros((0, dim)), normal=np.zeros((0, dim)))
-    pos, nrm, wts = [], [], []
-    surfaces: dict[str, list[int]] = {}
+class _ProbeSet:
+    """The pressure probes as they are added: named points and the samples of face panels."""
 
-    def add_panel(struct, face, spacing, key):
+    def __init__(self, r: _Resolving, by_name: dict[str, SceneStructure]):
+        self.r, self.by_name = r, by_name
+        self.probes = PressureProbes(position=np.zeros((0, r.dim)), normal=np.zeros((0, r.dim)))
+        self.pos, self.nrm, self.wts = [], [], []
+        self.surfaces: dict[str, list[int]] = {}
+
+    def add_panel(self, struct, face, spacing, key):
         label = f"{struct}.{face}"
-        if label in surfaces:
+        if label in self.surfaces:
             return
-        ss = by_name.get(struct)
+        ss = self.by_name.get(struct)
         if ss is None:
-            problems.append((key + ".structure", f"no structure named '{struct}' (have {sorted(by_name)})"))
+            self.r.problems.append((key + ".structure", f"no structure named '{struct}' (have {sorted(self.by_name)})"))
             return
         if face not in ss.faces:
-            problems.append((key + ".face", f"structure '{struct}' has no face '{face}' (faces: {sorted(ss.faces)})"))
+            self.r.problems.append((key + ".face", f"structure '{struct}' has no face '{face}' (faces: "
+                                    f"{sorted(ss.faces)})"))
             return
-        smp = ss.faces[face].sample(spacing or dp)
+        smp = ss.faces[face].sample(spacing or self.r.dp)
         idx = []
         for k in range(len(smp.points)):
-            idx.append(len(probes.names))
-            probes.names.append(f"{label}.{k:03d}")
-            probes.surface.append(label)
-            pos.append(smp.points[k])
-            nrm.append(smp.normals[k])
-            wts.append(smp.weights[k])
-        surfaces[label] = idx
+            idx.append(len(self.probes.names))
+            self.probes.names.append(f"{label}.{k:03d}")
+            self.probes.surface.append(label)
+            self.pos.append(smp.points[k])
+            self.nrm.append(smp.normals[k])
+            self.wts.append(smp.weights[k])
+        self.surfaces[label] = idx
 
-    def snap_normal(p):
+    def snap_normal(self, p):
         """The normal of the face the point lies on (within 1e-6 of the domain scale), else zero."""
-        best, n = 1e-6 * max(1.0, float(np.abs(p).max())), np.zeros(dim)
-        for ss in by_name.values():
+        best, n = 1e-6 * max(1.0, float(np.abs(p).max())), np.zeros(self.r.dim)
+        for ss in self.by_name.values():
             for f in ss.faces.values():
                 d = float(f.distance(p[None])[0])
                 if d <= best:
                     best, n = d, f.normal_at(p)
         return n
 
+    def add_point(self, name, p):
+        self.probes.names.append(name)
+        self.probes.surface.append("")
+        self.pos.append(p)
+        self.nrm.append(self.snap_normal(p))
+        self.wts.append(0.0)
+
+    def done(self) -> PressureProbes:
+        if self.pos:
+            self.probes.position, self.probes.normal = np.array(self.pos), np.array(self.nrm)
+            self.probes.weight = np.array(self.wts)
+        names = self.probes.names
+        dup = {n for n in names if names.count(n) > 1}
+        if dup:
+            self.r.problems.append(("requests.pressure", f"duplicate probe names {sorted(dup)}"))
+        return self.probes
+
+
+def _resolve_probes(r: _Resolving, by_name) -> _ProbeSet:
+    """Point probes, panels of the force requests, of loaded structures and of plugin requests, in that order."""
+    s, lo, hi = r.s, r.lo, r.hi
+    ps = _ProbeSet(r, by_name)
     for i, pr in enumerate(s.requests.pressure):
         key = f"requests.pressure.{i}"
         if hasattr(pr, "panel"):
-            add_panel(pr.panel.structure, pr.panel.face, pr.panel.spacing, key + ".panel")
+            ps.add_panel(pr.panel.structure, pr.panel.face, pr.panel.spacing, key + ".panel")
             continue
         try:
-            p = _vec(pr.at, dim, key + ".at")
+            p = _vec(pr.at, r.dim, key + ".at")
         except GeometryError as exc:
-            problems.append((exc.key, str(exc)))
+            r.problems.append((exc.key, str(exc)))
             continue
         if lo is not None and not _inside(p, lo, hi, 1e-6):
-            problems.append((key + ".at", f"probe '{pr.name}' at {p.tolist()} lies outside the domain "
-                             f"{lo.tolist()}..{hi.tolist()}"))
-        probes.names.append(pr.name)
-        probes.surface.append("")
-        pos.append(p)
-        nrm.append(snap_normal(p))
-        wts.append(0.0)
+            r.problems.append((key + ".at", f"probe '{pr.name}' at {p.tolist()} lies outside the domain "
+                               f"{lo.tolist()}..{hi.tolist()}"))
+        ps.add_point(pr.name, p)
     for i, fr in enumerate(s.requests.force):
         for face in fr.faces:
-            add_panel(fr.structure, face, fr.spacing, f"requests.force.{i}")
+            ps.add_panel(fr.structure, face, fr.spacing, f"requests.force.{i}")
     for i, st in enumerate(s.structures):
         if st.response is not None and st.response.needs_fluid():
             for face in st.response.loaded_faces():
-                add_panel(st.name, face, None, f"structures.{i}.response.faces")
-    dc = s.requests.design_codes_request()
-    if dc is not None:
-        key = "requests.design_codes"
-        target = dc.structure or next((st.name for st in s.structures if st.kind is not None), None)
-        if target is None:
-            problems.append((key, "design codes need a structure in the flow to compare with"))
-        else:
-            add_panel(target, dc.face, None, key)  # the simulated force the codes are set beside
-        if not s.requests.elevation:
-            problems.append((key, "design codes need an elevation gauge upstream of the face (requests.elevation)"))
-        if not s.requests.velocity:
-            problems.append((key, "design codes need a velocity probe upstream of the face (requests.velocity)"))
-        if dc.gauge is not None and dc.gauge not in [g.name for g in s.requests.elevation]:
-            problems.append((key + ".gauge", f"no elevation gauge named '{dc.gauge}'"))
-        if dc.velocity_probe is not None and dc.velocity_probe not in [v.name for v in s.requests.velocity]:
-            problems.append((key + ".velocity_probe", f"no velocity probe named '{dc.velocity_probe}'"))
-    if pos:
-        probes.position, probes.normal, probes.weight = np.array(pos), np.array(nrm), np.array(wts)
-    dup = {n for n in probes.names if probes.names.count(n) > 1}
-    if dup:
-        problems.append(("requests.pressure", f"duplicate probe names {sorted(dup)}"))
+                ps.add_panel(st.name, face, None, f"structures.{i}.response.faces")
+    for key, value, _, _ in plugin_requests(s):  # what a plugin's request needs of the scene (its hooks)
+        for struct, face, where in (value.panels(s) if hasattr(value, "panels") else []):
+            ps.add_panel(struct, face, None, where)
+        r.problems.extend(value.problems(s) if hasattr(value, "problems") else [])
+    return ps
 
+
+def _resolve_gauges(r: _Resolving, blocks, still) -> Gauges:
+    dim, lo, hi = r.dim, r.lo, r.hi
     gauges = Gauges(position=np.zeros((0, dim - 1)))
     gpos = []
-    for i, g in enumerate(s.requests.elevation):
+    for i, g in enumerate(r.s.requests.elevation):
         key = f"requests.elevation.{i}"
         if dim == 3 and g.y is None:
-            problems.append((key + ".y", "a 3-D gauge needs y"))
+            r.problems.append((key + ".y", "a 3-D gauge needs y"))
             continue
         p = np.array([g.x] if dim == 2 else [g.x, g.y], float)
         if lo is not None and not _inside(p, lo[:-1], hi[:-1], 1e-6):
-            problems.append((key, f"gauge '{g.name}' at {p.tolist()} lies outside the domain"))
+            r.problems.append((key, f"gauge '{g.name}' at {p.tolist()} lies outside the domain"))
         gauges.names.append(g.name)
         gpos.append(p)
     if gpos:
         gauges.position = np.array(gpos)
-        gauges.bed = bed_z(gauges.position[:, 0])
+        gauges.bed = r.bed_z(gauges.position[:, 0])
     levels = [lv for lv, *_ in still]
     if levels:
         gauges.still_level = float(max(levels))
     elif blocks:
         gauges.still_level = float(lo[-1]) if lo is not None else 0.0
+    return gauges
 
+
+def _resolve_velocity_probes(r: _Resolving):
     vnames, vpos = [], []
-    for i, v in enumerate(s.requests.velocity):
+    for i, v in enumerate(r.s.requests.velocity):
         key = f"requests.velocity.{i}.at"
         try:
-            p = _vec(v.at, dim, key)
+            p = _vec(v.at, r.dim, key)
         except GeometryError as exc:
-            problems.append((exc.key, str(exc)))
+            r.problems.append((exc.key, str(exc)))
             continue
-        if lo is not None and not _inside(p, lo, hi, 1e-6):
-            problems.append((key, f"velocity probe '{v.name}' at {p.tolist()} lies outside the domain"))
+        if r.lo is not None and not _inside(p, r.lo, r.hi, 1e-6):
+            r.problems.append((key, f"velocity probe '{v.name}' at {p.tolist()} lies outside the domain"))
         vnames.append(v.name)
         vpos.append(p)
+    return vnames, np.array(vpos) if vpos else np.zeros((0, r.dim))
 
-    wave = s.wave
-    motion = None
-    notes: list[str] = []
-    if wave is not None:
-        from .waves_check import check_wave
 
-        motion = check_wave(wave, lo, hi, dim, problems, warns, s.fluid.gravity, case.base_dir, s.time.end)
-        if motion is not None:
-            notes.append(f"paddle ({wave.kind}): stroke {motion.stroke:.4g} m, peak velocity "
-                         f"{motion.max_velocity:.4g} m/s, " + ", ".join(
-                             f"{k} {v:.4g}" for k, v in motion.info.items() if isinstance(v, float)))
+def _resolve_wave(r: _Resolving):
+    """The paddle's motion (None without a wave maker) and the notes it implies."""
+    s, wave, notes = r.s, r.s.wave, []
+    if wave is None:
+        return None, notes
+    motion = check_wave(wave, r.lo, r.hi, r.dim, r.problems, r.warns, s.fluid.gravity, r.case.base_dir, s.time.end)
+    if motion is not None:
+        notes.append(f"paddle ({wave.kind}): stroke {motion.stroke:.4g} m, peak velocity "
+                     f"{motion.max_velocity:.4g} m/s, " + ", ".join(
+                         f"{k} {v:.4g}" for k, v in motion.info.items() if isinstance(v, float)))
+    return motion, notes
+
+
+def _resolve(case, problems, warns) -> Scene:
+    r = _Resolving(case, problems, warns)
+    s, dim = r.s, r.dim
+    periodic = _resolve_tank(r)
+    blocks, still = _resolve_water(r)
+    structures = _resolve_structures(r)
+    by_name = {ss.name: ss for ss in structures}
+    if r.tank is not None:
+        by_name.setdefault("tank", r.tank)
+    ps = _resolve_probes(r, by_name)
+    probes = ps.done()
+    gauges = _resolve_gauges(r, blocks, still)
+    vnames, vpos = _resolve_velocity_probes(r)
+    motion, notes = _resolve_wave(r)
 
     front_axis = None
     if s.requests.front is not None:
@@ -375,16 +441,16 @@ def _resolve(case, problems, warns) -> Scene:
         if front_axis == 1 and dim == 2:
             problems.append(("requests.front.axis", "axis y needs dimension 3"))
     if (s.requests.pressure or s.requests.elevation or s.requests.velocity or s.requests.front
-            or s.requests.force or s.requests.crosscheck) and not (blocks or still or wave):
+            or s.requests.force or s.requests.crosscheck) and not (blocks or still or s.wave):
         problems.append(("water", "the case requests fluid measurements but has no water"))
 
     return Scene(
-        name=s.name, dim=dim, dp=dp, t_end=s.time.end, output_interval=s.time.output_interval,
+        name=s.name, dim=dim, dp=r.dp, t_end=s.time.end, output_interval=s.time.output_interval,
         checkpoint_wall_interval=s.time.checkpoint_wall_interval, rho0=s.fluid.density, g=s.fluid.gravity,
-        nu=s.fluid.kinematic_viscosity, tank_lo=lo, tank_hi=hi, periodic_axis=periodic, bed=bed,
-        water_blocks=blocks, still_water=still, wave=wave, structures=structures, tank=tank, probes=probes,
-        gauges=gauges, vprobe_names=vnames, vprobe_position=np.array(vpos) if vpos else np.zeros((0, dim)),
-        surfaces=surfaces, front_axis=front_axis, paddle_motion=motion, notes=notes,
+        nu=s.fluid.kinematic_viscosity, tank_lo=r.lo, tank_hi=r.hi, periodic_axis=periodic, bed=r.bed,
+        water_blocks=blocks, still_water=still, wave=s.wave, structures=structures, tank=r.tank, probes=probes,
+        gauges=gauges, vprobe_names=vnames, vprobe_position=vpos, surfaces=ps.surfaces, front_axis=front_axis,
+        paddle_motion=motion, notes=notes,
         snapshot_interval=s.requests.snapshots.interval if s.requests.snapshots else None, case=case)
 
 

@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .waves_check import dispersion_k
+from .dispersion import dispersion_k
 
 
 @dataclass

@@ -2,28 +2,12 @@
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
+from .dispersion import dispersion_k
+from .waves import motion_for
+
 SOLITARY_BREAKING = 0.78  # McCowan's limit H/h for a solitary wave
-
-
-def dispersion_k(period: float, depth: float, g: float = 9.81) -> float:
-    """Wavenumber k [rad m-1] of linear waves: omega^2 = g k tanh(k h), by Newton iteration to
-    round-off (the OpenFOAM plugin's stream-function solution starts from it)."""
-    w2 = (2 * math.pi / period) ** 2
-    k = w2 / g / math.sqrt(math.tanh(w2 * depth / g))  # Eckart's approximation as a start
-    for _ in range(60):
-        th = math.tanh(k * depth)
-        e = math.exp(-2.0 * k * depth)
-        f = g * k * th - w2
-        df = g * th + g * k * depth * 4.0 * e / (1.0 + e) ** 2  # sech^2, no overflow in deep water
-        dk = f / df
-        k -= dk
-        if abs(dk) < 1e-15 * k:
-            break
-    return float(k)
 
 
 def check_wave(wave, lo, hi, dim, problems, warns, g=9.81, base_dir=None, t_end=None):
@@ -55,8 +39,6 @@ def check_wave(wave, lo, hi, dim, problems, warns, g=9.81, base_dir=None, t_end=
 
     if any(k.startswith(key) for k, _ in problems):
         return None
-    from .waves import motion_for
-
     try:
         motion = motion_for(wave, g, base_dir, t_end)
     except (OSError, ValueError) as exc:

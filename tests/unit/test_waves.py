@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from tsunamicase import waves
-from tsunamicase.waves_check import dispersion_k
+from tsunamicase.dispersion import dispersion_k
 
 
 def test_dispersion_relation():
