@@ -1,7 +1,7 @@
 """Tiny cases end to end through the CLI, compared with stored results (tests/data/regression).
 
-The stored files come from ``tests/regression/make_reference.py``; a change of numerics that moves
-them must be deliberate: rerun that script and say why in the commit. Tolerance: the solver is
+The stored files come from ``tests/regression/make_reference.py`` (the cases: ``tests/helpers/regression.py``);
+a change of numerics that moves them must be deliberate: rerun that script and say why in the commit. Tolerance: the solver is
 deterministic (per-particle gather sums, no atomics), so results repeat to round-off; 1e-8
 relative leaves room for a different thread count or CPU.
 """
@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tests.regression.make_reference import CASES, KEEP, REF, run
+from tests.helpers.regression import CASES, KEEP, REF, run
 
 
 @pytest.mark.parametrize("name", sorted(CASES))

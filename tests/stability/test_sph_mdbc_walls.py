@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import pytest
 
-from tests.sph_runs import run_cached
+from tests.helpers.sph_runs import run_cached
 
 SETS = ("resolution.dp=0.2", "time.end=0.8", "solver.sph.boundary=mdbc", "solver.sph.mdbc_own_pressure=true",
         "requests.design_codes=null", "requests.pressure=[]", "requests.force=[]")

@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tests.unit.test_sph_kernels import random_cloud, ref_kernel, sorted_system
+from tests.helpers.sph_reference import random_cloud, ref_kernel, sorted_system
 from tsunamicase_sph.kernels.ghost import make_ghost_density, solve_small
 
 

@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from tests.unit.test_sph_kernels import random_cloud, ref_kernel, sorted_system
+from tests.helpers.sph_reference import random_cloud, ref_kernel, sorted_system
 from tsunamicase_sph.kernels.wall_shear import KAPPA, B_LOG, friction_velocity, make_wall_shear, spalding_yplus
 
 NU = 1.0e-6

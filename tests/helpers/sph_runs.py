@@ -9,7 +9,7 @@ from tsunamicase.caseio import load_case
 from tsunamicase.results import read_dataset
 from tsunamicase.runner import run_case
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 @functools.lru_cache(maxsize=None)

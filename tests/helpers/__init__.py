@@ -1,0 +1,1 @@
+"""Helpers the tests share (imported as ``tests.helpers.*``); benchmarks never import them."""
