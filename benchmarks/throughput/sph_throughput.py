@@ -10,7 +10,7 @@ Each (case, threads) runs in a fresh process (numba's thread count is fixed per 
 the kernels are compiled and warmed up by a few steps before timing; the median of
 ``--repeat`` timed blocks is reported.
 
-    python benchmarks/sph_throughput.py [--steps 100] [--repeat 3] [--write benchmarks/RESULTS.md]
+    python benchmarks/throughput/sph_throughput.py [--steps 100] [--repeat 3] [--write benchmarks/RESULTS.md]
 """
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ import sys
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 # (label, case file, dp): dp chosen to give about 20k, 80k (2-D) and 100k (3-D) particles
 CASES = [

@@ -1,7 +1,7 @@
 """SPHERIC Test 2 (Kleefsman et al. 2005): SPH runs of cases/kleefsman_3d.yaml against the measured series.
 
     tsunamicase run cases/kleefsman_3d.yaml --set resolution.dp=0.025 --out runs/kleefsman_dp0025
-    python benchmarks/kleefsman_compare.py runs/kleefsman_dp0025 [more runs] --figure docs/figures/kleefsman.png
+    python benchmarks/figures/kleefsman_compare.py runs/kleefsman_dp0025 [more runs] --figure docs/figures/kleefsman.png
 
 Prints, per run, a markdown table: for the box-front probes P1-P4 the first-impact peak [kPa] and
 its time, the arrival time (first sample above 1 kPa), the mean pressure over the quasi-steady
@@ -25,7 +25,7 @@ from matplotlib.figure import Figure
 from tsunamicase.compare import first_sample_above, moving_mean
 from tsunamicase.results import read_dataset
 
-DATA = Path(__file__).resolve().parents[2] / "shared" / "data" / "kleefsman_2005_spheric_test2"
+DATA = Path(__file__).resolve().parents[3] / "shared" / "data" / "kleefsman_2005_spheric_test2"
 PROBES = ["P1", "P2", "P3", "P4"]
 GAUGES = ["H1", "H2", "H3", "H4"]
 STEADY = (0.6, 2.0)  # s, the quasi-steady loading after the impact

@@ -1,13 +1,13 @@
 """Kleefsman's box face under DBC and mDBC: the post-impact pressure against the distance from the face.
 
-``python benchmarks/kleefsman_wall_model.py cases DIR [--dp 0.04] [--end 1.2]`` writes
+``python benchmarks/figures/kleefsman_wall_model.py cases DIR [--dp 0.04] [--end 1.2]`` writes
 DIR/kleefsman_dbc.yaml, DIR/kleefsman_mdbc.yaml and DIR/kleefsman_mdbc1.yaml (mDBC's zeroth- and
 first-order ghost density): cases/kleefsman_3d.yaml at that dp and end time with the face probes
 P1-P4 only, plus interior probes in front of each at 0.5, 1.5, 2 and 3 smoothing lengths
 h = sqrt(3) dp from the face (named P1_o0p5, ...; the face probes themselves sample at h).
-``python benchmarks/kleefsman_wall_model.py table RUN...`` prints, per run, the mean pressure over
+``python benchmarks/figures/kleefsman_wall_model.py table RUN...`` prints, per run, the mean pressure over
 0.6-1.2 s (clipped to the run) of every probe, next to the measured mean.
-docs/validation.md (Kleefsman) holds the result.
+docs/validation/ (Kleefsman) holds the result.
 """
 
 from __future__ import annotations
@@ -22,7 +22,7 @@ from kleefsman_compare import experiment, window_mean  # this script's neighbour
 
 from tsunamicase.results import read_dataset
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 FACE_X = 0.8245  # the box face P1-P4 sit on (normal +x)
 OFFSETS_H = (0.5, 1.5, 2.0, 3.0)
 WINDOW = (0.6, 1.2)  # s

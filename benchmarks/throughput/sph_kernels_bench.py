@@ -1,6 +1,6 @@
 """Throughput of the SPH numerics kernels alone (no scene, no driver): a 2-D dam break.
 
-    .venv/bin/python benchmarks/sph_kernels_bench.py [--sizes 20000,80000] [--threads 1,2]
+    .venv/bin/python benchmarks/throughput/sph_kernels_bench.py [--sizes 20000,80000] [--threads 1,2]
                                                      [--steps 40] [--repeats 5] [--reach 1]
 
 Builds a 2-D dam-break lattice (water column 1.2 x 0.6 m at the left end of a 3.22 m tank, three

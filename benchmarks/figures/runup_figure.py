@@ -1,6 +1,6 @@
-"""The breaking run-up figure of docs/validation.md: R/d against resolution, and the shoreline's climb.
+"""The breaking run-up figure of docs/validation/: R/d against resolution, and the shoreline's climb.
 
-    python benchmarks/runup_figure.py --table docs/figures/runup_breaking.csv RUN [RUN ...] \
+    python benchmarks/figures/runup_figure.py --table benchmarks/figures/data/runup_breaking.csv RUN [RUN ...] \
         --figure docs/figures/runup_breaking.png
 
 RUN: directories of cases/runup_synolakis_2d.yaml runs at H/d = 0.3 (tests/verification/
@@ -10,8 +10,8 @@ test_sph_runup.py's ``flume``). For each run the script prints R/d by the test's
 
 * left: R/d against d/dp for every run given and every row of ``--table`` (runs whose directories
   are gone; columns d_dp, integrator, beach_end_m, R_d and lower_bound, 1 where the tongue reached
-  the beach's end wall and R_d is a bound, as docs/validation.md's tables give them),
-  beside the fit to Synolakis' measurements at H/d 0.3 (the test's ``lab_runup``) and the
+  the beach's end wall and R_d is a bound, as docs/validation/'s tables give them),
+  beside the fit to Synolakis' measurements at H/d 0.3 (``tsunamicase.measures.fit_near``, as the test) and the
   issue's 15 % band;
 * right: the shoreline's rise over the still water's shoreline, (x_s - x_ref) / 19.85 / d, against
   t sqrt(g/d), for the runs given.
@@ -21,21 +21,34 @@ from __future__ import annotations
 
 import argparse
 import csv
-import sys
+import tomllib
 from pathlib import Path
 
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
-from tests.verification.test_sph_runup import D, RUNS, SLOPE, lab_runup, runup  # noqa: E402
+ROOT = Path(__file__).resolve().parents[2]
 from tsunamicase.caseio import load_text  # noqa: E402
+from tsunamicase.measures import fit_near, shoreline_runup  # noqa: E402
 from tsunamicase.results import read_dataset  # noqa: E402
 
 DATA = ROOT.parent / "shared" / "data"
-HD, _, HALF_WIDTH, _ = RUNS["0.3"]  # the CI breaking test's H/d and its reference fit's window
+# the CI breaking test's target (docs/validation/results.toml, which the test reads too): the beach, H/d
+# and its reference fit's window
+TARGET = {r["id"]: r for r in tomllib.loads((ROOT / "docs" / "validation" / "results.toml").read_text())["row"]}[
+    "runup_breaking"]
+D, SLOPE, HD, HALF_WIDTH = TARGET["depth"], TARGET["slope"], TARGET["hd"], TARGET["half_width"]
+
+
+def runup(ds):
+    """The test's measure: the shoreline's rise over the slope, the toe gauge G_x20 giving the crest's passage."""
+    return shoreline_runup(ds.front_position.values, ds.elevation.sel(gauge="G_x20").values, SLOPE)
+
+
+def lab_runup(data_dir, hd, half_width):
+    lab = np.loadtxt(data_dir / "synolakis_1987_solitary_runup_1in19.85/Lab_runup.txt", comments="#")
+    return fit_near(lab, hd, half_width)
 MARK = {"symplectic": "o", "verlet": "s"}
 SHIFT = {"symplectic": -0.4, "verlet": 0.4}  # d/dp offsets that keep the two integrators' markers apart
 

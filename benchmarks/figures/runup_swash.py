@@ -1,7 +1,7 @@
 """Where the run-up's swash is, from the VTK snapshots of a cases/runup_synolakis_2d.yaml run.
 
     tsunamicase run cases/runup_synolakis_2d.yaml --out RUN --set 'requests.snapshots={interval: 0.02}' ...
-    python benchmarks/runup_swash.py RUN
+    python benchmarks/figures/runup_swash.py RUN
 
 For every snapshot: the shoreline x_s as the run-up measure takes it (the furthest fluid particle
 within 2 dp of the bed line), the fluid cluster that holds it (particles linked when less than

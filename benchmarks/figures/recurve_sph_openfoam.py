@@ -1,8 +1,8 @@
 """The recurve seawall in SPH and OpenFOAM: per-wave pressures P1-P13 and gauge heights, one figure.
 
-Usage (after the two runs of docs/validation.md, "Recurve seawall, SPH and OpenFOAM"):
+Usage (after the two runs of docs/validation/, "Recurve seawall, SPH and OpenFOAM"):
 
-    python docs/figures/recurve_sph_openfoam.py SPH_RUN_DIR OPENFOAM_RUN_DIR [MORE_RUN_DIRS...] \
+    python benchmarks/figures/recurve_sph_openfoam.py SPH_RUN_DIR OPENFOAM_RUN_DIR [MORE_RUN_DIRS...] \
         [--after 19] [--cutoff 2] [--png docs/figures/recurve_sph_openfoam.png]
 
 Per run, from its own ``sph.nc`` / ``openfoam.nc`` (the first run is the reference of the ratios):
@@ -90,7 +90,8 @@ def main() -> None:
     ap.add_argument("--after", type=float, default=19.0)
     ap.add_argument("--period", type=float, default=7.0)
     ap.add_argument("--cutoff", type=float, default=2.0)
-    ap.add_argument("--png", type=Path, default=Path(__file__).with_name("recurve_sph_openfoam.png"))
+    ap.add_argument("--png", type=Path,
+                    default=Path(__file__).resolve().parents[2] / "docs" / "figures" / "recurve_sph_openfoam.png")
     a = ap.parse_args()
     loaded = [load(r) for r in a.runs]
     labels = a.label or [n for n, _ in loaded]

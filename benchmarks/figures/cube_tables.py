@@ -1,6 +1,6 @@
 """Tables 5.2 and 5.3 of the reference study (THESIS_FACTS case 3) from cube_bore_3d run directories.
 
-    python benchmarks/cube_tables.py runs/cube_bore_3d [more run dirs ...] [--figure PNG]
+    python benchmarks/figures/cube_tables.py runs/cube_bore_3d [more run dirs ...] [--figure PNG]
 
 For each run: yaw, H/h0 and aisle width read from the run's own case; the peak pressure on each
 cube face normalised by rho g h0 (raw, and of its 0.05 s moving mean, model scale; the latter also

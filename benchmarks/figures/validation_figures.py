@@ -1,6 +1,6 @@
-"""Figures of docs/validation.md from run directories (rerun the runs named in the report first).
+"""Figures of docs/validation/ from run directories (rerun the runs named in the report first).
 
-    python benchmarks/validation_figures.py --front DIR[,DIR...] --wall DIR[,DIR...] --out docs/figures
+    python benchmarks/figures/validation_figures.py --front DIR[,DIR...] --wall DIR[,DIR...] --out docs/figures
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ from matplotlib.figure import Figure
 from tsunamicase.compare import moving_mean
 from tsunamicase.results import read_dataset
 
-DATA = Path(__file__).resolve().parents[2] / "shared" / "data"
+DATA = Path(__file__).resolve().parents[3] / "shared" / "data"
 G = 9.81
 
 

@@ -1,7 +1,7 @@
 """FE throughput: element-steps per second of the explicit kernel on a 50 x 50 shell panel,
 and the time of the modal analysis of plate B on a 20 x 20 mesh.
 
-    .venv/bin/python benchmarks/fem_throughput.py [--steps 2000] [--n 50] [--threads 1 2]
+    .venv/bin/python benchmarks/throughput/fem_throughput.py [--steps 2000] [--n 50] [--threads 1 2]
 
 With several threads the element forces are computed in parallel (numba prange) and
 scattered serially (``tsunamicase run --threads N``).
