@@ -28,10 +28,10 @@
 # Settings:
 #   CI (smoke test): --set resolution.dp=0.2 --set time.end=0.1 (h0/dp = 5, ~2.5k fluid particles;
 #     validate warns that dp is coarser than a tenth of the cube: expected at this spacing).
-#   Coarse study run (docs/validation.md, and the load of cases/timber_house.yaml):
+#   Coarse study run (docs/validation/, and the load of cases/timber_house.yaml):
 #     --set resolution.dp=0.1 --set domain.tank.max.2=2.5 --set time.end=6.0 (78k particles, 40 min
 #     single-threaded; the front-face force peaks at 4.5 s). No particle passes a wall since DBC's
-#     continuity counts the piston moving past the floor and side walls (docs/validation.md).
+#     continuity counts the piston moving past the floor and side walls (docs/validation/).
 #   Full resolution (the thesis): dp = 0.05 m (L/20; 160,200 fluid and 383,216 boundary particles at
 #     aisle D, ~267k fluid at 2D; the 5 m tall walls hold most of the boundary particles:
 #     --set domain.tank.max.2=2.5 leaves 224k if the splash stays below 2.5 m), time.end = 12 s

@@ -3,7 +3,7 @@
 # P2 (z = 0.584 m) on the far wall, as in ../shared/data/buchner_2002_dambreak_wall_pressure.
 # CI: --set resolution.dp=0.02 (H/dp = 30); default H/dp = 60.
 # Boundary: mdbc (ghost-node wall density). Classic DBC leaves the wall particles compressed after
-# the impact and the fluid next to them reads far too low (docs/validation.md: P1 impulse -58 % with
+# the impact and the fluid next to them reads far too low (docs/validation/: P1 impulse -58 % with
 # DBC, -40 % with mDBC at H/dp = 60); --set solver.sph.boundary=dbc for the classic model.
 schema_version: 1
 name: dambreak_wall_2d

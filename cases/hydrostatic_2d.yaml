@@ -4,7 +4,7 @@
 # column's pressure gradient exceeds rho0 g by the kernel's lattice quadrature (0.8 % at
 # h = sqrt(2) dp) plus a compressibility term that scales as g H / c0^2 (about 2 % at
 # coef_sound 10, a quarter of that at 20). Bottom probe against rho g (H - z): +2.7 % with
-# coef_sound 10, +1.0 % with 20 (docs/validation.md).
+# coef_sound 10, +1.0 % with 20 (docs/validation/).
 schema_version: 1
 name: hydrostatic_2d
 description: Still water in a closed tank (hydrostatic verification)

@@ -10,12 +10,12 @@
 # (see the caution in ../shared/data/kleefsman_2005_spheric_test2/PROVENANCE.txt): the wetting
 # order says file column H1 is the gauge nearest the reservoir, x = 1.488 m. We name the gauges
 # by the file's columns.
-# Resolution: L/10 (dp = 0.016) is the study's; docs/validation.md documents it to 1.2 s (--set
+# Resolution: L/10 (dp = 0.016) is the study's; docs/validation/ documents it to 1.2 s (--set
 # time.end=1.2: 347,648 particles, 7,763 steps, 1.5 h of the last 0.5 s on 2 threads, 4 h in all)
 # and dp = 0.025 to 1.2 s. CI (tests/verification/test_sph_kleefsman.py): dp = 0.05, time.end = 0.6.
 # Boundary: DBC. Its compressed face particles depress the fluid pressure next to the face after
 # the impact (0.6-1.2 s means 28-74 % low at dp = 0.025, 25-77 % at L/10). --set solver.sph.boundary=mdbc reads P1/P2
-# within 10 % at dp = 0.04 but lets 1.7 % of the mass through the walls by 1.2 s (docs/validation.md);
+# within 10 % at dp = 0.04 but lets 1.7 % of the mass through the walls by 1.2 s (docs/validation/);
 # adding --set solver.sph.mdbc_own_pressure=true reads the same pressures and lets 1.0 % through.
 schema_version: 1
 name: kleefsman_3d

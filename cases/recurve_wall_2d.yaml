@@ -48,7 +48,7 @@
 #     inlet replaces the paddle, with active absorption). H = 4.5 m is above the highest steady wave of
 #     T = 7 s in 6.5 m (Fenton's Fourier method reaches 4.333 m; Miche's formula above uses the linear
 #     wavelength and overstates the limit): the inlet makes that 4.333 m stream-function wave (log warning).
-#     SPH vs OpenFOAM at this setting: docs/validation.md. Smoke test: dp = 0.5, time.end = 3.
+#     SPH vs OpenFOAM at this setting: docs/validation/. Smoke test: dp = 0.5, time.end = 3.
 schema_version: 1
 name: recurve_wall_2d
 description: Regular storm waves on a recurve seawall (Anchorsholme, thesis case 6)
@@ -106,5 +106,5 @@ requests:
     - {name: V_toe, at: [-1.0, 4.0]}
 solver:
   # coef_h 1.2: with h = 1.0 sqrt(2) dp (25 neighbours) 2-D waves lose ~13 % of their height per metre
-  # whatever dp (cases/solitary_flat_2d.yaml, docs/validation.md)
+  # whatever dp (cases/solitary_flat_2d.yaml, docs/validation/)
   sph: {viscosity: {artificial: 0.01}, density_diffusion: 0.1, coef_h: 1.2}

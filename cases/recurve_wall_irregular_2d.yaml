@@ -72,5 +72,5 @@ requests:
     - {name: V_toe, at: [-1.0, 4.0]}
 solver:
   # coef_h 1.2: with h = 1.0 sqrt(2) dp (25 neighbours) 2-D waves lose ~13 % of their height per metre
-  # whatever dp (cases/solitary_flat_2d.yaml, docs/validation.md)
+  # whatever dp (cases/solitary_flat_2d.yaml, docs/validation/)
   sph: {viscosity: {artificial: 0.01}, density_diffusion: 0.1, coef_h: 1.2}

@@ -29,10 +29,10 @@
 #   smooth-wall law of the wall, --set solver.sph.boundary=mdbc --set solver.sph.wall_function=true
 #   (R/d within 8 % at d/dp 20; the default DBC with alpha's shear at the wall: -67 %; CI's test adds
 #   --set solver.sph.coef_sound=7 --set solver.sph.integrator=verlet, 2.2 times faster, R/d -2.4 %);
-#   the breaking wave overshoots with it (docs/validation.md). The breaking wave's CI test: d/dp 30
+#   the breaking wave overshoots with it (docs/validation/). The breaking wave's CI test: d/dp 30
 #   (dp 0.01), --set solver.sph.tensile_correction=0.2 --set solver.sph.integrator=verlet, R/d -6.5 %
 #   on its beach, one draw from about +-20 % over beach lengths; at d/dp 40 the same run overshoots
-#   by 39-52 %, and 19-31 % with the symplectic scheme (docs/validation.md: no converged agreement).
+#   by 39-52 %, and 19-31 % with the symplectic scheme (docs/validation/: no converged agreement).
 #   The bed's boundary particles follow the slope (a lattice staircase of dp steps every 19.85 dp
 #   held the swash on its treads and gave R/d = 0.20 instead of ~0.55 at H/d = 0.3).
 #
@@ -68,5 +68,5 @@ requests:
   front: {axis: x}
 solver:
   # coef_h 1.2: with h = 1.0 sqrt(2) dp (25 neighbours) 2-D waves lose ~13 % of their height per metre
-  # whatever dp (cases/solitary_flat_2d.yaml, docs/validation.md)
+  # whatever dp (cases/solitary_flat_2d.yaml, docs/validation/)
   sph: {viscosity: {artificial: 0.01}, density_diffusion: 0.1, coef_h: 1.2}

@@ -10,7 +10,7 @@
 # per metre at h0/dp = 20 and 40 alike (too few neighbours: spurious vorticity damps the wave, as
 # Colagrossi et al. 2013 found for gravity waves); with coef_h = 1.2 (about 36 neighbours) the
 # H/h0 = 0.3 crest no longer decays (+0.2 / +0.9 / -1.6 % at 1, 2, 3 m) and the regular wave is
-# within 4 % at 1 m and 7 % at 2 m (docs/validation.md). mDBC: chosen when, with DBC, one fluid
+# within 4 % at 1 m and 7 % at 2 m (docs/validation/). mDBC: chosen when, with DBC, one fluid
 # particle was squeezed under the floor surface at the paddle's foot during the stroke (by 1e-4 m,
 # never past the boundary particles). That came from the floor particles' continuity ignoring the
 # piston (rates.py, fixed since); the verification numbers are mDBC's.

@@ -19,6 +19,8 @@ lower; a plate of aspect 1.5 lies between the two, see docs/fem.md).
 import numpy as np
 import pytest
 
+from tests.helpers.targets import tolerance
+
 from tsunamicase_fem.assembly import build_model
 from tsunamicase_fem.bcs import fixed_mask, named_sets
 from tsunamicase_fem.materials import Material, ShellSection
@@ -61,7 +63,7 @@ def plate_b_freqs():
 def test_plate_b_within_1_percent_of_leissa_on_the_finest_mesh(plate_b_freqs):
     err = plate_b_freqs[38] / leissa_hz() - 1
     # measured: +0.04, +0.14, -0.03, +0.35 %
-    assert np.all(np.abs(err) < 0.01), err
+    assert np.all(np.abs(err) < tolerance("plate_b_leissa")), err
 
 
 @pytest.mark.xdist_group("fem_plate_b")
@@ -104,6 +106,6 @@ def test_plate_a_cantilever():
 
 
 def test_modal_analysis_of_plate_b_20x20():
-    # its time (0.06-0.13 s) is measured by benchmarks/fem_throughput.py, not here
+    # its time (0.06-0.13 s) is measured by benchmarks/throughput/fem_throughput.py, not here
     f, _ = modes(plate_b(20), 6)
     assert abs(f[0] / leissa_hz()[0] - 1) < 0.01

@@ -25,6 +25,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from tests.helpers.targets import tolerance
+
 from tsunamicase import compare as C
 from tsunamicase.caseio import load_case
 from tsunamicase.plugin_api import PluginError, RunContext
@@ -40,7 +42,7 @@ CASES = ROOT / "cases"
 BUCHNER_P1 = "buchner_2002_dambreak_wall_pressure/trixiparticles_exp_pressure_sensor_P1.csv"
 H = 0.6
 G = 9.81
-IMPULSE_TOL = 0.20
+IMPULSE_TOL = tolerance("openfoam_buchner_p1")  # 0.20
 # measured on a 1 m high tank (the case's 2 m leaves room for SPH's run-up splash; the upper metre is
 # air that doubles the cells but not the answer before t = 1.2 s)
 TANK_1M = "domain.tank.max=[3.22, 1.0]"

@@ -21,6 +21,8 @@ import shutil
 
 import pytest
 
+from tests.helpers.targets import tolerance
+
 from tsunamicase import compare as C
 from tsunamicase.caseio import load_case
 from tsunamicase.results import read_dataset
@@ -32,7 +34,7 @@ pytestmark = [pytest.mark.openfoam, pytest.mark.slow, pytest.mark.xdist_group("o
 
 SETS = ["resolution.dp=0.02", "requests.crosscheck=[openfoam]", "solver.openfoam.cells_per_dp=0.6", "time.end=1.2",
         "domain.tank.max=[3.22, 1.0]"]  # the tank these numbers were measured on
-TOL = 0.25
+TOL = tolerance("sph_vs_openfoam_p1")  # 0.25
 
 
 @pytest.fixture(scope="module")
@@ -67,7 +69,7 @@ def test_wall_force_same_order(impulses, capsys):
 @pytest.mark.parametrize("name", [
     # measured with mDBC at dp = 0.02 (2026-12-13): wall force -15 %; P1 -36 % (with DBC: -37 to -62 %
     # at P1 and -39 % on the force). P1 stays an expected failure until SPH's first impact is fixed
-    pytest.param("P1", marks=pytest.mark.xfail(strict=True, reason="SPH reads low at P1: -36 % (docs/validation.md)")),
+    pytest.param("P1", marks=pytest.mark.xfail(strict=True, reason="SPH reads low at P1: -36 % (docs/validation/)")),
     "tank.xmax",
 ])
 def test_impulse_within_tolerance(impulses, name):

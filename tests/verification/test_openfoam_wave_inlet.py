@@ -33,6 +33,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from tests.helpers.targets import tolerance
+
 from tsunamicase.caseio import load_case
 from tsunamicase.results import read_dataset
 from tsunamicase.runner import run_case
@@ -46,7 +48,7 @@ pytestmark = [pytest.mark.openfoam,
 ROOT = Path(__file__).resolve().parents[2]
 FLUME = ROOT / "tests" / "data" / "openfoam" / "wave_flume.yaml"
 RECURVE = ROOT / "cases" / "recurve_wall_2d.yaml"
-HEIGHT_TOL = 0.05  # measured -2.2 %
+HEIGHT_TOL = tolerance("openfoam_inlet_height")  # 0.05, measured -2.2 %
 PERIOD_TOL = 0.01  # measured +0.02 %
 PHASE_TOL = 0.05  # of a period; measured -1.8 %
 WINDOW = (1.5, 7.3)  # after the one-period ramp, before the far wall's reflection is back at G1

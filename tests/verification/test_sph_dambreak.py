@@ -5,7 +5,7 @@ References (../shared/data, see each PROVENANCE.txt):
   numerical reference: SPH must converge to it);
 * Martin & Moyce (1952) experiment, a = 2.25 in, n^2 = 2;
 * Buchner (2002) wall pressure P1 (Zhou et al. 1999 geometry).
-Tolerances come from the measurements written next to each (docs/validation.md has the tables).
+Tolerances come from the measurements written next to each (docs/validation/ has the tables).
 """
 
 from __future__ import annotations
@@ -13,7 +13,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tests.sph_runs import run_cached
+from tests.helpers.sph_runs import run_cached
+from tests.helpers.targets import tolerance
 
 G = 9.81
 
@@ -41,8 +42,8 @@ def test_front_converges_to_inviscid_reference(fronts, data_dir):
                      delimiter=",", skiprows=1)
     e_coarse = np.abs(front_errors(fronts["0.02"], ref)).max()
     e_ci = np.abs(front_errors(fronts["0.01"], ref)).max()
-    # measured: a/dp = 10: 10.7 %, a/dp = 20 (CI): 4.7 %, a/dp = 40: 1.7 % (docs/validation.md)
-    assert e_ci <= 0.05
+    # measured: a/dp = 10: 10.7 %, a/dp = 20 (CI): 4.7 %, a/dp = 40: 1.7 % (docs/validation/)
+    assert e_ci <= tolerance("dambreak_front_inviscid")
     assert e_ci < 0.6 * e_coarse
 
 
@@ -54,7 +55,7 @@ def test_front_against_martin_moyce_experiment(fronts, data_dir):
     # The experiment lags every inviscid solution (gate release, bed friction): SPH runs ahead of it.
     # measured at a/dp = 20: +9.9, +14.3, +11.7, +9.8 % at the four points with T <= 3
     assert np.all(e > 0)
-    assert e.max() <= 0.15
+    assert e.max() <= tolerance("dambreak_front_experiment")
 
 
 @pytest.mark.xdist_group("sph_dambreak_fronts")
@@ -95,8 +96,8 @@ def assert_at_rest(ds):
     p = ds.pressure.sel(probe="bottom").values[late]
     # the issue's 2 %. Measured at H/dp = 20 with the case's coef_sound 20: +1.0 % (the column's pressure
     # gradient is 1.2 % steeper than rho0 g: lattice quadrature of the gradient ~0.7 % and a
-    # compressibility term ~ g H / c0^2; with coef_sound 10 the reading is +2.7 %, docs/validation.md)
-    assert abs(p.mean() / expect - 1) < 0.02
+    # compressibility term ~ g H / c0^2; with coef_sound 10 the reading is +2.7 %, docs/validation/)
+    assert abs(p.mean() / expect - 1) < tolerance("hydrostatic_bottom_pressure")
     assert int(ds.n_outside.max()) == 0
     # at rest: rms particle speed from the kinetic energy, relative to sqrt(g H)
     m = float(ds.mass[0])
@@ -149,7 +150,8 @@ def test_wall_pressure_against_buchner(wall, data_dir):
     # measured with mDBC at H/dp = 30 (CI): arrival 2.73 vs 2.49, raw peak 0.96 vs 0.88 (0.91 before
     # the probe's wet limit counted the wall's share of its support, measure.py), impulse over the
     # first impact (2 time units after arrival) 0.57 vs 1.085 (-47 %); at H/dp = 60: 2.63, 1.09, 0.65
-    # (-40 %). SPH's run-up layer at P1 is too thin at these resolutions (docs/validation.md).
+    # (-40 %). SPH's run-up layer at P1 is too thin at these resolutions (docs/validation/).
     assert abs(ta_s - ta_e) <= 0.3  # 12 % of the arrival time
     assert 0.5 <= pk_s / pk_e <= 2.0  # raw impact peaks do not converge; only their order is checked
-    assert 0.45 <= imp_s / imp_e <= 1.2
+    lo, hi = tolerance("buchner_p1_impulse")
+    assert lo <= imp_s / imp_e <= hi

@@ -9,7 +9,7 @@ What this resolution can judge is when the water gets where: the arrival times a
 (first depth above 0.02 m) and on the box face (first pressure above 1 kPa at P2-P4), and that
 the face fills from the bottom up. Measured at dp = 0.05 m: the SPH front is late by 0.062 s at
 H1 and 0.072 s at H2, and by 0.064 / 0.056 / 0.072 s at P2 / P3 / P4 (at dp = 0.04 m by 0.052,
-0.052 and 0.039, 0.026, 0.042 s: the delay shrinks with dp; docs/validation.md). Tolerance: no
+0.052 and 0.039, 0.026, 0.042 s: the delay shrinks with dp; docs/validation/). Tolerance: no
 earlier than 0.02 s before the measurement and no later than 0.09 s after it. P1 (z = 0.021 m,
 under half a dp above the floor) is not resolved at this dp: it reads dry until 0.675 s. The
 peak pressures are not judged here (the documented finer run is).
@@ -20,11 +20,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tests.sph_runs import run_cached
+from tests.helpers.sph_runs import run_cached
+from tests.helpers.targets import tolerance
 from tsunamicase.compare import first_sample_above
 
-LATE_MAX = 0.09  # s
-EARLY_MAX = 0.02  # s
+_EARLY, LATE_MAX = tolerance("kleefsman_arrival")  # s: simulated - measured arrival, -0.02 to +0.09
+EARLY_MAX = -_EARLY  # s
 
 # the module-scoped run is computed once: its tests go to one xdist worker (pyproject: --dist loadgroup)
 pytestmark = [pytest.mark.xdist_group("sph_kleefsman"), pytest.mark.long(260)]

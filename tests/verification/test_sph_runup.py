@@ -26,10 +26,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tests.sph_runs import run_cached
+from tests.helpers.sph_runs import run_cached
+from tests.helpers.targets import target
+from tsunamicase.measures import fit_near, shoreline_runup
 
-D = 0.3
-SLOPE = 19.85
+D = target("runup_breaking")["depth"]  # 0.3 m
+SLOPE = target("runup_breaking")["slope"]  # 1:19.85
 TOE = -SLOPE * D  # -5.955 m
 
 
@@ -44,7 +46,7 @@ def flume(height: float, flat: float, dp: float, end: float, x_end: float) -> tu
 
 
 # The non-breaking wave's run-up needs the bed's shear of a smooth wall: mDBC and its wall function
-# (docs/validation.md, "The walls' shear"). With the formulation's default shear (alpha's, between
+# (docs/validation/, "The walls' shear"). With the formulation's default shear (alpha's, between
 # fluid and boundary particles) the film stops at R/d 0.052 with DBC (-67 %) and 0.078 with mDBC
 # (-50 %); at d/dp = 40 DBC reaches 0.078 (6,821 s). With the wall function, 0.169 (+8.1 %) at
 # d/dp = 20; but that is a 1,539 s run, which with the breaking one (then 544 s in CI) did not fit
@@ -58,11 +60,11 @@ WALL_FUNCTION = ("solver.sph.boundary=mdbc", "solver.sph.wall_function=true")
 # times this wave's fastest water, the shoreline at up to 0.83 m/s. At 7 sqrt(g d) (12.0 m/s, 14
 # times it; the bed's still water 2 % over rho0 instead of 1 %) the run takes 1.41 times fewer
 # steps: R/d 0.149 (-4.6 %), 833 s on one thread beside another run; on the beach to x = 4 m 0.152
-# (-2.8 %) (docs/validation.md). The test's run ends at 13.5 s, 0.68 s after that 14 s run's maximum
+# (-2.8 %) (docs/validation/). The test's run ends at 13.5 s, 0.68 s after that 14 s run's maximum
 # (12.82 s).
 NON_BREAKING = WALL_FUNCTION + ("solver.sph.coef_sound=7",)
 
-# The breaking wave with its swash held together (Monaghan's artificial pressure, docs/validation.md):
+# The breaking wave with its swash held together (Monaghan's artificial pressure, docs/validation/):
 # R/d 0.405 (-25.5 %) at d/dp = 20 in the d/dp-20 flume, 0.491 (-9.5 %) at d/dp = 30 (1,368 s on two
 # threads); the d/dp-30 test runs on the 6 m beach of the d/dp-30 rows without the correction. At
 # d/dp = 25 (1,136-1,153 s on one thread, twice the d/dp-20 run) the 4 m and 6 m beaches read 0.455
@@ -85,10 +87,10 @@ VERLET = ("solver.sph.integrator=verlet",)
 # over the five. The same bore, 0.0908-0.0910 m at the toe, sends its swash up the beach at 1.3 to
 # 2.1 m/s (x_s from 6.0 to 6.2 s): where a broken bore's swash stops is chaotic at this resolution.
 # This test is one favourable draw. The 6 m beach stays the test's as it was chosen before any of
-# these ran; docs/validation.md has the spread. It is no converged agreement either: at d/dp = 40
+# these ran; docs/validation/ has the spread. It is no converged agreement either: at d/dp = 40
 # (dp 0.0075 m, 3,398 s on one thread on a machine half as fast) the 6 m and 5 m beaches read 0.756
 # (+39.2 %, a 5.9 % density deviation) and 0.827 (+52.3 %), the swash leaving the shoreline at
-# 1.78 and 1.95 m/s (docs/validation.md, "Finer: d/dp 40"). The symplectic scheme at d/dp = 30 on the
+# 1.78 and 1.95 m/s (docs/validation/, "Finer: d/dp 40"). The symplectic scheme at d/dp = 30 on the
 # 5 m and 7 m beaches reads 0.657 (+20.9 %) and 0.542 (-0.3 %) (3,047-3,115 s on that machine); its mean over
 # four beaches is 0.568 (+4.7 %), Verlet's on the same four at least 0.648. At d/dp = 40 the symplectic
 # scheme reads 0.676 (+24.5 %), 0.644 (+18.6 %) and 0.712 (+31.1 %) on the 6, 5 and 7 m beaches
@@ -96,17 +98,19 @@ VERLET = ("solver.sph.integrator=verlet",)
 # whichever the integrator.
 BREAKING = TENSILE + VERLET
 
-# id: (H/d, overrides, half width of the H/d window for the reference fit, marks)
+# id: (the target in docs/validation/results.toml: H/d, the half width of the H/d window of the
+# reference fit, the tolerance; overrides; marks)
 RUNS = {
-    "0.04": (0.04, flume(0.012, 4.0, 0.015, 13.5, 3.0) + NON_BREAKING + VERLET, 0.01, pytest.mark.long(400)),
-    "0.3": (0.3, flume(0.09, 2.0, 0.01, 10.0, 6.0) + BREAKING, 0.05, pytest.mark.long(700)),
-    "0.3-d30-tensile": (0.3, flume(0.09, 2.0, 0.01, 10.0, 6.0) + TENSILE, 0.05, pytest.mark.beyond_ci(1400)),
-    "0.3-d20": (0.3, flume(0.09, 2.0, 0.015, 10.0, 4.0), 0.05, pytest.mark.beyond_ci(550)),
+    "0.04": ("runup_non_breaking", flume(0.012, 4.0, 0.015, 13.5, 3.0) + NON_BREAKING + VERLET, pytest.mark.long(400)),
+    "0.3": ("runup_breaking", flume(0.09, 2.0, 0.01, 10.0, 6.0) + BREAKING, pytest.mark.long(700)),
+    "0.3-d30-tensile": ("runup_breaking", flume(0.09, 2.0, 0.01, 10.0, 6.0) + TENSILE, pytest.mark.beyond_ci(1400)),
+    "0.3-d20": ("runup_breaking_d20", flume(0.09, 2.0, 0.015, 10.0, 4.0), pytest.mark.beyond_ci(550)),
 }
 
 
 def runup(ds) -> tuple[float, float, int]:
-    """(R, x_ref, index of the maximum): the shoreline's rise from x_ref to its maximum, over the slope.
+    """(R, x_ref, index of the maximum): the shoreline's rise over the slope (``measures.shoreline_runup``,
+    the toe gauge G_x20 giving the crest's passage).
 
     x_ref is the lowest shoreline between the crest's passage at the toe gauge G_x20 and the
     maximum: the still water's shoreline as the wave finds it. Not x = 0: the lattice's water ends
@@ -115,18 +119,12 @@ def runup(ds) -> tuple[float, float, int]:
     to -0.06 m within 2.5 s, 0.042 d of R if it were counted; with no wall shear, to +0.13 m); with
     DBC it stays (2 mm), and x_ref is x_s(0).
     """
-    xs = ds.front_position.values
-    i_max = int(np.nanargmax(xs))
-    i_toe = int(np.nanargmax(ds.elevation.sel(gauge="G_x20").values[:i_max + 1]))
-    x_ref = float(np.nanmin(xs[i_toe:i_max + 1]))
-    return (float(xs[i_max]) - x_ref) / SLOPE, x_ref, i_max
+    return shoreline_runup(ds.front_position.values, ds.elevation.sel(gauge="G_x20").values, SLOPE)
 
 
 def lab_runup(data_dir, hd: float, half_width: float) -> float:
     lab = np.loadtxt(data_dir / "synolakis_1987_solitary_runup_1in19.85/Lab_runup.txt", comments="#")
-    near = np.abs(lab[:, 0] - hd) <= half_width
-    a, b = np.polyfit(lab[near, 0], lab[near, 1], 1)
-    return float(a * hd + b)
+    return fit_near(lab, hd, half_width)
 
 
 # Measured at d/dp = 20 (dp = 0.015 m), H/d = 0.3, against the fit's 0.543 (runs of 365-660 s
@@ -137,21 +135,22 @@ def lab_runup(data_dir, hd: float, half_width: float) -> float:
 # wave (it reaches the toe at 0.0901 m against 0.09 m): no setting here
 # is within the issue's 15 % except by tuning alpha to the measurement. Before the piston's motion
 # counted in the floor particles' continuity (rates.py), R/d was 0.602 (+10.9 %): the floor at
-# the paddle's foot fell to rho0 and let the stroke's water down into it (docs/validation.md).
+# the paddle's foot fell to rho0 and let the stroke's water down into it (docs/validation/).
 # The number is one draw from a spread: the same wave on a beach ending at 5, 6 or 7 m instead of
 # 4 m (which shifts the slope's boundary particles along it, by up to 0.44 dp at the shoreline)
 # runs up to 0.676, 0.556 and 0.597 (0.615 +- 0.05 over the four); at d/dp = 30, 0.679 (+25 %).
 # This flume stays the test's, as it is deterministic; moving the beach's end until it passes would
-# pick a draw. What the +16 % is (docs/validation.md): a clump of seven particles, under DBC's wall
+# pick a draw. What the +16 % is (docs/validation/): a clump of seven particles, under DBC's wall
 # pressure 1.8-2 dp over the bed, gliding up the last 2.7 m at g sin(beta). With Monaghan's
 # artificial pressure (solver.sph.tensile_correction=0.2) the swash holds together and R/d is 0.405
 # (-25.5 %; 0.390 and 0.431 on the 6 and 7 m beaches).
-RUNUP_OUT_OF_TOLERANCE = {"0.3-d20": "breaking run-up R/d +16 % at d/dp = 20 (limit 15 %): docs/validation.md"}
+RUNUP_OUT_OF_TOLERANCE = {"0.3-d20": "breaking run-up R/d +16 % at d/dp = 20 (limit 15 %): docs/validation/"}
 
 
-@pytest.mark.parametrize("run", [pytest.param(k, marks=RUNS[k][3]) for k in RUNS])
+@pytest.mark.parametrize("run", [pytest.param(k, marks=RUNS[k][2]) for k in RUNS])
 def test_runup_against_synolakis(run, data_dir, tmp_path):
-    hd, sets, half_width, _ = RUNS[run]
+    row, sets, _ = RUNS[run]
+    hd, half_width, tol = target(row)["hd"], target(row)["half_width"], target(row)["tolerance"]
     code, ds = run_cached("runup_synolakis_2d.yaml", sets, str(tmp_path))
     assert code == 0
     # the run stayed physical: no particle left the tank or passed a wall at any output, the mass
@@ -165,7 +164,7 @@ def test_runup_against_synolakis(run, data_dir, tmp_path):
     # the shoreline has turned back at least 0.5 s before the run ends: the maximum is inside the run
     assert float(ds.time[-1] - ds.time[i_max]) >= 0.5
     ref = lab_runup(data_dir, hd, half_width)
-    within = abs(R / D / ref - 1.0) <= 0.15
+    within = abs(R / D / ref - 1.0) <= tol
     # a strict expected failure for the run-up alone (the checks above must hold): once it passes,
     # this fails until RUNUP_OUT_OF_TOLERANCE is emptied
     if run in RUNUP_OUT_OF_TOLERANCE:

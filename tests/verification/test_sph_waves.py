@@ -8,7 +8,7 @@ Regular waves (the same depth and dp in a 5 m tank, Biesel piston transfer, a on
 mean zero-up-crossing height 0.6 m from the paddle after the ramp and before the end wall's
 reflection returns, against the target. Tolerances are the
 issue's (5 % height, 3 % celerity, 10 % profile; 10 % regular height); the measured values are
-written beside each (docs/validation.md has the tables).
+written beside each (docs/validation/ has the tables).
 """
 
 from __future__ import annotations
@@ -16,9 +16,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tests.sph_runs import run_cached
+from tests.helpers.sph_runs import run_cached
+from tests.helpers.targets import tolerance
 from tsunamicase.wave_records import zero_crossing_waves
-from tsunamicase.waves_check import dispersion_k
+from tsunamicase.dispersion import dispersion_k
 
 G = 9.81
 H0 = 0.4
@@ -74,8 +75,8 @@ def test_solitary_wave(ratio, tmp_path):
     dh, dc, prof = solitary_errors(ds, ratio * H0)
     # measured (h0/dp = 20, coef_h 1.2, mDBC): H/h0 = 0.3: heights +0.2/+0.9/-1.6 %, celerity -1.5 %,
     #   profile 6.1/5.8/3.8 %; H/h0 = 0.1: heights +4.8/+3.5/+2.8 %, celerity -0.8 %, profile 6.1/5.1/5.9 %
-    assert np.all(np.abs(dh) <= 0.05), dh
-    assert abs(dc) <= 0.03, dc
+    assert np.all(np.abs(dh) <= tolerance("solitary_height")), dh
+    assert abs(dc) <= tolerance("solitary_celerity"), dc
     assert np.all(prof <= 0.10), prof
     # and the run stayed physical
     assert int(ds.n_outside.max()) == 0
@@ -115,4 +116,4 @@ def test_regular_wave_height_after_ramp(tmp_path):
     # measured (h0/dp = 20, coef_h 1.2, mDBC): 59.0/58.5/62.3 mm, mean -0.1 % (317 s single-threaded); the
     # former test, a 6 m tank, a two-period ramp and 9 s, read 59.6/59.7/60.2 mm here (-0.3 %) in 470 s
     # (with coef_h 1.0 the same run gave -15 %, and -16 % at h0/dp = 40: too few neighbours damp the wave)
-    assert abs(heights.mean() / w["height"] - 1.0) <= 0.10, heights
+    assert abs(heights.mean() / w["height"] - 1.0) <= tolerance("regular_height"), heights
