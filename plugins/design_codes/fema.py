@@ -15,15 +15,8 @@ from .load import (RHO_SEDIMENT_FEMA, RHO_WATER, BoreProperties, CodeLoad, G, _c
 # --------------------------------------------------------------------------------------
 
 
-def fema_hydrostatic(
-    bore: BoreProperties,
-    width: float,
-    rho: float = RHO_WATER,
-    g: float = G,
-    *,
-    rho_s: float = RHO_SEDIMENT_FEMA,
-    wall_height: float | None = None,
-) -> CodeLoad:
+def fema_hydrostatic(bore: BoreProperties, width: float, rho: float = RHO_WATER, g: float = G, *,
+                     rho_s: float = RHO_SEDIMENT_FEMA, wall_height: float | None = None) -> CodeLoad:
     """Hydrostatic force, FEMA P-646 (2008; 2012 2nd ed.).
 
     ``F_h = 1/2 rho_s g b h_max^2`` with ``h_max = h_b`` the total water depth at the face
@@ -114,18 +107,9 @@ def _drag_table(width_to_depth: float) -> tuple[float, str | None]:
     return FEMA_DRAG_ABOVE_TABLE, reason
 
 
-def fema_drag(
-    bore: BoreProperties,
-    width: float,
-    rho: float = RHO_WATER,
-    g: float = G,
-    *,
-    velocity: str = "code",
-    flood_depth: float | None = None,
-    wall_height: float | None = None,
-    pile: str | None = None,
-    drag_coefficient: float | None = None,
-) -> CodeLoad:
+def fema_drag(bore: BoreProperties, width: float, rho: float = RHO_WATER, g: float = G, *,
+              velocity: str = "code", flood_depth: float | None = None, wall_height: float | None = None,
+              pile: str | None = None, drag_coefficient: float | None = None) -> CodeLoad:
     """Hydrodynamic (drag) force, FEMA P-55 Coastal Construction Manual (2011).
 
     ``F_d = 1/2 C_d rho V^2 A`` with ``A = b d`` the immersed area normal to the flow; per

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-
-
 from .load import (GAMMA_HIROI, RHO_WATER, BoreProperties, CodeLoad, G, _check_common, _check_positive, _dedupe,
                    _load, _Range, _warn_standing_water, _with_wall)
 
@@ -26,14 +24,8 @@ def _triangle_3h(code: str, name: str, factor_text: str, bore, width, rho, g, wa
                  inputs={"h": h, "rho": rho})
 
 
-def asakura(
-    bore: BoreProperties,
-    width: float,
-    rho: float = RHO_WATER,
-    g: float = G,
-    *,
-    wall_height: float | None = None,
-) -> CodeLoad:
+def asakura(bore: BoreProperties, width: float, rho: float = RHO_WATER, g: float = G, *,
+            wall_height: float | None = None) -> CodeLoad:
     """On-land structure, Asakura et al. (2000): ``F = 1/2 rho g (3 h_j)^2`` per width.
 
     Hydrostatic pressure of three times the inundation depth, ``p(z) = rho g (3h - z)``
@@ -48,14 +40,8 @@ def asakura(
                         bore, width, rho, g, wall_height, "Asakura et al. (2000)")
 
 
-def okada(
-    bore: BoreProperties,
-    width: float,
-    rho: float = RHO_WATER,
-    g: float = G,
-    *,
-    wall_height: float | None = None,
-) -> CodeLoad:
+def okada(bore: BoreProperties, width: float, rho: float = RHO_WATER, g: float = G, *,
+          wall_height: float | None = None) -> CodeLoad:
     """Okada et al. (2005): three times hydrostatic pressure, ``F = 9 x 1/2 rho g h_j^2``.
 
     ``p(z) = rho g (3h - z)`` for ``0 <= z <= 3h`` (``h = h_j``), resultant nine times
@@ -104,14 +90,8 @@ def fujima(bore: BoreProperties, width: float, rho: float = RHO_WATER, g: float 
                  note=f"h = h_j = {h:g} m, v = v_j = {v:g} m/s", inputs={"h": h, "v": v, "rho": rho})
 
 
-def ocadi(
-    bore: BoreProperties,
-    width: float,
-    rho: float = RHO_WATER,
-    g: float = G,
-    *,
-    wall_height: float | None = None,
-) -> CodeLoad:
+def ocadi(bore: BoreProperties, width: float, rho: float = RHO_WATER, g: float = G, *,
+          wall_height: float | None = None) -> CodeLoad:
     """Bore over still water, OCADI (2009) (Tanimoto's tsunami pressure).
 
     ``F = 3.3 rho g h_j^2 + 2.2 rho g h_j d_s`` per width: pressure ``p1 = 2.2 rho g h_j``
@@ -136,14 +116,8 @@ def ocadi(
                  note="; ".join(notes), inputs={"h_j": h, "d_s": d, "p1": p1, "rho": rho})
 
 
-def cch(
-    bore: BoreProperties,
-    width: float,
-    rho: float = RHO_WATER,
-    g: float = G,
-    *,
-    wall_height: float | None = None,
-) -> CodeLoad:
+def cch(bore: BoreProperties, width: float, rho: float = RHO_WATER, g: float = G, *,
+        wall_height: float | None = None) -> CodeLoad:
     """Surge force, City and County of Honolulu Building Code (CCH 2000).
 
     ``F_s = 4.5 rho g h^2 b`` (``= 1/2 rho g h^2 b + 4 rho g h^2 b``), ``h = h_j`` the
@@ -181,17 +155,9 @@ def usace(bore: BoreProperties, width: float, rho: float = RHO_WATER, g: float =
                  note=f"h = h_j = {h:g} m", inputs={"h": h, "rho": rho})
 
 
-def hiroi(
-    bore: BoreProperties,
-    width: float,
-    rho: float = RHO_WATER,
-    g: float = G,
-    *,
-    gamma: float | None = GAMMA_HIROI,
-    coefficient: float = 1.3,
-    extent: float = 1.25,
-    wall_height: float | None = None,
-) -> CodeLoad:
+def hiroi(bore: BoreProperties, width: float, rho: float = RHO_WATER, g: float = G, *,
+          gamma: float | None = GAMMA_HIROI, coefficient: float = 1.3, extent: float = 1.25,
+          wall_height: float | None = None) -> CodeLoad:
     """Uniform wave pressure, Hiroi (1919): ``p = 1.3 gamma H_w``, ``gamma = 10.3 kN m-3``.
 
     ``H_w = h_j`` (wave height above still water). The pressure is uniform from the bed
