@@ -275,9 +275,16 @@ def plugin_tables(run_dir: Path, plugins=None) -> list:
     """The tables the plugins add from ``run_dir`` (their manifests' ``compare`` hooks), in plugin order."""
     from .registry import discover
 
+    from .results import RunDir, read_dataset
+
     out = []
-    for info in (discover() if plugins is None else plugins).values():
-        out += info.compare_rows(run_dir)
+    for name, info in (discover() if plugins is None else plugins).items():
+        try:
+            out += info.compare_rows(run_dir)
+        except ImportError:  # the plugin is not installed here: its file, variable by variable
+            path = RunDir(Path(run_dir)).result(name)
+            if path.is_file():
+                out.append(dataset_table(read_dataset(path), f"{name} ({path.name})"))
     return out
 
 

@@ -36,6 +36,7 @@ import importlib
 import importlib.util
 import shutil
 import tomllib
+import warnings
 from dataclasses import dataclass, field
 from importlib.metadata import entry_points
 from pathlib import Path
@@ -136,27 +137,36 @@ def read_manifest(path: Path, target: str) -> PluginInfo:
 
 
 def module_manifest(module: str) -> dict | None:
-    """``MANIFEST`` of a one-module plugin, read from its source text without importing it."""
+    """``MANIFEST`` of a one-module plugin, read from its source text without importing it (None, with a
+    warning, when it cannot be read: the plugin is then not found)."""
     spec = importlib.util.find_spec(module)
     if spec is None or spec.origin is None or not spec.origin.endswith(".py"):
         return None
-    tree = ast.parse(Path(spec.origin).read_text())
-    for node in tree.body:
-        if isinstance(node, ast.Assign) and any(isinstance(t, ast.Name) and t.id == "MANIFEST" for t in node.targets):
-            return ast.literal_eval(node.value)
+    try:
+        tree = ast.parse(Path(spec.origin).read_text())
+        for node in tree.body:
+            if isinstance(node, ast.Assign) and any(isinstance(t, ast.Name) and t.id == "MANIFEST"
+                                                    for t in node.targets):
+                return ast.literal_eval(node.value)
+    except (OSError, SyntaxError, ValueError) as exc:
+        warnings.warn(f"plugin module {module}: its MANIFEST cannot be read ({exc}); plugin ignored", stacklevel=2)
     return None
 
 
 def _find(ep) -> PluginInfo | None:
+    """The manifest of the entry point's plugin whose name is the entry point's, or None."""
     module = ep.value.split(":")[0]
     top = module.split(".")[0]
     d = _package_dir(top)
     if d is None:
         data = module_manifest(module)
-        return _info(data, ep.value) if data else None
+        info = _info(data, ep.value) if data else None
+        return info if info is not None and info.name == ep.name else None
     for cand in (d / "manifests" / f"{ep.name}.toml", d / "manifest.toml"):
         if cand.is_file():
-            return read_manifest(cand, ep.value)
+            info = read_manifest(cand, ep.value)
+            if info.name == ep.name:
+                return info
     return None
 
 

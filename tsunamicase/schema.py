@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from typing import Annotated, Any, Literal, Union
 
-from pydantic import Field, PositiveFloat, field_validator, model_validator
+from pydantic import AfterValidator, Field, PositiveFloat, field_validator, model_validator
 
 from . import sections
 from .plugin_api import Strict, Vec, Vec3
@@ -208,6 +208,14 @@ class SnapshotRequest(Strict):
     interval: PositiveFloat = Field(..., description="interval between VTK snapshots [s]")
 
 
+def _reference_solver(name: str) -> str:
+    known = sorted(n for n, p in sections.discover().items()
+                   if f"reference.{n}" in p.provides and "flow.free_surface" in p.provides)
+    if name not in known:
+        raise ValueError(f"unknown cross-check {name!r}; the plugins found offer {known}")
+    return name
+
+
 class Requests(Strict):
     pressure: list[Union[PointProbe, PanelProbe]] = Field(default_factory=list, description="pressure probes [Pa]")
     elevation: list[Gauge] = Field(default_factory=list, description="free-surface gauges [m]")
@@ -215,8 +223,9 @@ class Requests(Strict):
     force: list[ForceRequest] = Field(default_factory=list, description="forces on faces [N; N m-1 in 2-D]")
     front: FrontRequest | None = Field(None, description="surge front position [m]")
     snapshots: SnapshotRequest | None = Field(None, description="VTK snapshots for ParaView")
-    crosscheck: list[str] = Field(default_factory=list, description="reference solvers to run on the same scene "
-                                  "(a fluid plugin N providing reference.N, e.g. openfoam)")
+    crosscheck: list[Annotated[str, AfterValidator(_reference_solver)]] = Field(
+        default_factory=list, description="reference solvers to run on the same scene (a fluid plugin N providing "
+        "reference.N, e.g. openfoam)")
 
     def __getattr__(self, name: str):
         try:
@@ -226,15 +235,10 @@ class Requests(Strict):
                 return None  # a plugin's request the case does not give
             raise
 
-    @field_validator("crosscheck")
-    @classmethod
-    def _references(cls, v):
-        known = sorted(n for n, p in sections.discover().items()
-                       if f"reference.{n}" in p.provides and "flow.free_surface" in p.provides)
-        for name in v:
-            if name not in known:
-                raise ValueError(f"unknown cross-check {name!r}; the plugins found offer {known}")
-        return v
+    def __reduce__(self):
+        # a case's Requests class is built at run time (create_model): pickle the data
+        return sections.validate_requests, (Requests, self.model_dump(exclude_unset=True))
+
 
 
 class CaseSpec(Strict):
@@ -250,15 +254,15 @@ class CaseSpec(Strict):
     water: list[WaterBlock] = Field(default_factory=list, description="initial water")
     wave: WaveSource | None = Field(None, description="wave maker")
     structures: list[Structure] = Field(default_factory=list, description="structures in the flow")
-    requests: Requests = Field(default_factory=Requests, description="what to measure and compute (plugins may "
+    requests: Requests = Field(default_factory=lambda: sections.validate_requests(Requests, {}), description="what to measure and compute (plugins may "
                                "own a request: requests.design_codes)")
-    solver: sections.SolverOptions = Field(default_factory=lambda: sections.validate_solver(None),
+    solver: sections.SolverOptions = Field(default_factory=lambda: sections.validate_solver({}),
                                            description="options per plugin (solver.<plugin>) and the fluid plugin")
 
     @field_validator("requests", mode="before")
     @classmethod
     def _plugin_requests(cls, v):
-        return sections.validate_requests(Requests, v)
+        return sections.validate_requests(Requests, v)  # (None, an empty `requests:`, is refused)
 
     @field_validator("solver", mode="before")
     @classmethod

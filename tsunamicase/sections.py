@@ -56,6 +56,10 @@ class SolverOptions(Strict):
                 raise
             return model()  # a section the case leaves out: the plugin's defaults
 
+    def __reduce__(self):
+        # the class is built at run time (create_model): pickle the data, rebuild through the registry
+        return validate_solver, (self.model_dump(),)
+
 
 _MODELS: dict[tuple, Any] = {}
 
@@ -67,10 +71,10 @@ def _cached(key, build):
 
 
 def validate_solver(raw) -> SolverOptions:
-    """``solver`` through the options models of the plugins whose sections it gives."""
+    """``solver`` (a mapping; None is refused, as an empty ``solver:`` in a file) through the options
+    models of the plugins whose sections it gives."""
     if isinstance(raw, SolverOptions):
-        raw = raw.model_dump()
-    raw = {} if raw is None else raw
+        return raw
     plugins = discover()
     given = tuple(sorted(k for k in raw if k in plugins and plugins[k].options)) if isinstance(raw, dict) else ()
 
@@ -91,11 +95,14 @@ def request_owners() -> dict[str, tuple[str, str]]:
 
 
 def validate_requests(base, raw):
-    """``requests`` through ``base`` (the core model) plus the types of the plugin-owned keys it gives."""
-    raw = {} if raw is None else raw
+    """``requests`` (a mapping; None is refused) through ``base`` (the core model) plus the types of
+    the plugin-owned keys it gives (a key the core has stays the core's)."""
+    if isinstance(raw, base):
+        return raw
     plugins = discover()
-    owners = request_owners()
+    owners = {k: v for k, v in request_owners().items() if k not in base.model_fields}
     given = tuple(sorted(k for k in raw if k in owners)) if isinstance(raw, dict) else ()
+    types = tuple((k, owners[k][1], plugins[owners[k][1]].requests[k]["type"]) for k in given)
 
     def build():
         fields = {}
@@ -105,7 +112,7 @@ def validate_requests(base, raw):
                          Field(None, description=f"owned by the {plugin} plugin (asks for {effect})"))
         return create_model("Requests", __base__=base, **fields)
 
-    return _cached(("requests", base, given), build).model_validate(raw)
+    return _cached(("requests", base, types), build).model_validate(raw)
 
 
 def validate_response(raw):

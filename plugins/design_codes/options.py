@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import BeforeValidator, Field, PositiveFloat
+from pydantic import AfterValidator, Field, PositiveFloat
 
 from tsunamicase.plugin_api import Strict
 
@@ -50,9 +50,10 @@ class DesignCodesRequest(Strict):
 def _shorthand(v):
     """``design_codes: [osu, cch]`` is ``{codes: [osu, cch]}``; an empty list asks for nothing."""
     if isinstance(v, list):
-        return {"codes": v} if v else None
+        return DesignCodesRequest(codes=v) if v else None
     return v
 
 
-#: the type of ``requests.design_codes`` (the manifest's ``[requests.design_codes] type``)
-DesignCodes = Annotated[DesignCodesRequest | None, BeforeValidator(_shorthand)]
+#: the type of ``requests.design_codes`` (the manifest's ``[requests.design_codes] type``): the list of
+#: names or the request; errors in the list are reported at requests.design_codes.<i>
+DesignCodes = Annotated[list[CodeName] | DesignCodesRequest | None, AfterValidator(_shorthand)]

@@ -195,3 +195,29 @@ def test_paddle_backward_swing_must_fit():
     raw = mutate("wave", {"regular_piston": {"height": 0.05, "period": 2.0, "depth": 0.5, "x0": 0.01}})
     probs = problems(raw)
     assert probs[0][0] == "wave.regular_piston.x0" and "swing back" in probs[0][1]
+
+
+# ---------------------------------------------------------------- the plugins' sections (tsunamicase/sections.py)
+def test_a_case_with_plugin_sections_pickles(cases_dir):
+    import pickle
+
+    spec = load_case(cases_dir / "cube_bore_3d.yaml").spec  # solver.sph and requests.design_codes
+    back = pickle.loads(pickle.dumps(spec))
+    assert back == spec and back.requests.design_codes.codes == spec.requests.design_codes.codes
+
+
+@pytest.mark.parametrize("section", ["solver", "requests"])
+def test_an_empty_section_is_refused_with_its_key(section):
+    assert any(k == section for k, _ in problems(mutate(section, None)))
+
+
+def test_plugin_request_errors_name_the_item():
+    raw = mutate("requests", {"design_codes": ["cch", "goda"], "crosscheck": ["openfoam", "nope"]})
+    keys = [k for k, _ in problems(raw)]
+    assert "requests.design_codes.1" in keys and "requests.crosscheck.1" in keys, keys
+
+
+def test_a_section_the_case_leaves_out_reads_as_its_defaults():
+    spec = CaseSpec.model_validate(mutate("solver", {"sph": {"cfl": 0.1}}))
+    assert spec.solver.sph.cfl == 0.1 and spec.solver.fem.safety == 0.9  # fem: its model's default
+    assert spec.requests.design_codes is None
