@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from .caseio import load_case
-from .compare import Series, dataset_series, read_reference, rms_difference
+from .compare import Series, dataset_series, rms_difference
 from .results import read_dataset
 from .runner import run_case
 

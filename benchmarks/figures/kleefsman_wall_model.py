@@ -16,7 +16,6 @@ import argparse
 import math
 from pathlib import Path
 
-import numpy as np
 import yaml
 from kleefsman_compare import experiment, window_mean  # this script's neighbour in benchmarks/
 

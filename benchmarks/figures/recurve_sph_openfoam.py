@@ -124,7 +124,7 @@ def main() -> None:
         ratios = [res[n]["gauges"][g]["H"] / res[names[0]]["gauges"][g]["H"] for n in names[1:]]
         print(f"| {g} | " + " | ".join(cells) + " | " + " | ".join(f"{r:.2f}" for r in ratios) + " |")
     print()
-    print(f"| probe | " + " | ".join(f"{n} peak [kPa]" for n in names) + " | "
+    print("| probe | " + " | ".join(f"{n} peak [kPa]" for n in names) + " | "
           + " | ".join(f"{n} {a.cutoff:g} Hz peak [kPa]" for n in names) + " | "
           + " | ".join(f"{n} impulse [kPa s]" for n in names) + " | "
           + " | ".join(f"{a.cutoff:g} Hz peak {n}/{names[0]} | impulse {n}/{names[0]}" for n in names[1:]) + " |")

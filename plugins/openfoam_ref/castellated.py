@@ -174,9 +174,6 @@ def castellate(scene, grid: Grid, inlet: bool = False) -> tuple[dict, dict]:
     pid = np.arange((nx + 1) * (ny + 1) * (nz + 1)).reshape(nz + 1, ny + 1, nx + 1).transpose(2, 1, 0)
     PX, PY, PZ = np.meshgrid(xs, ys, zs, indexing="ij")
 
-    internal: list[tuple] = []  # (owner, neighbour, quad)
-    boundary: list[tuple] = []  # (owner, quad, centre, normal, axis, side)
-
     def quads(axis, i, j, k):
         """Quad of the face on the + side of cell (i,j,k) along axis, counter-clockwise about +axis."""
         if axis == 0:

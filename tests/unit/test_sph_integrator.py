@@ -157,7 +157,6 @@ def test_verlet_recouples():
 
 
 def test_make_integrator_rejects_unknown():
-    W, H, dp = 0.2, 0.1, 0.01
     grid = CellGrid([0, 0], [1, 1], 0.014)
     ev = make_evaluator(grid, h=0.014, c0=10.0)
     with pytest.raises(ValueError):
