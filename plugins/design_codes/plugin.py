@@ -176,11 +176,10 @@ def _method_text(geom, inst, rec: _Records, ext) -> str:
     )
 
 
-def _code_variables(loads, dim: int, ratio) -> dict:
+def _code_variables(loads, dim: int, total, f_units: str, ratio) -> dict:
     codes = list(loads)
-    f_units = "N m-1" if dim == 2 else "N"
     return {
-        "design_force": _var([loads[c].total_force for c in codes], ("code",), f_units,
+        "design_force": _var(total, ("code",), f_units,
                              "design-code horizontal force on the face over the loaded width b"
                              + (" (per metre in 2-D)" if dim == 2 else "")),
         "design_force_per_width": _var([loads[c].force_per_width for c in codes], ("code",), "N m-1",
@@ -252,7 +251,7 @@ class DesignCodesPlugin(Plugin):
             log.info("design_codes: %-16s %.5g %s (simulated peak / code = %.3g)", c,
                      loads[c].total_force, f_units, r)
 
-        data = _code_variables(loads, scene.dim, ratio)
+        data = _code_variables(loads, scene.dim, total, f_units, ratio)
         data.update(_bore_variables(bore, ext, geom, inst, scene.g))
         data["force_peak"] = _var(peak, (), f_units, f"peak simulated force on {geom.label}", time=t_peak)
         data["force_peak_time"] = _var(t_peak, (), "s", "time of the peak simulated force")

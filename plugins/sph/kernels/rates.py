@@ -41,16 +41,13 @@ from numba import prange
 
 from ._memo import memoize_factory
 from .continuity import make_boundary_continuity, make_continuity
-from .diffusion import DIFFUSION, make_diffusion
+from .diffusion import make_diffusion
 from .gather import make_gather
 from .momentum import make_pressure_gradient, make_tensile
 from .smoothing import make_kernel
 from .terms import Arrays, Own, Pair, TermContext, chain, has_slot
 from .viscosity import make_artificial_viscosity, make_laminar, make_sps
 from .xsph import make_xsph
-
-DIFFUSION_KINDS = (None, *DIFFUSION)
-
 
 def _gravity_vector(gravity, dim):
     g = np.asarray(gravity, np.float64)
@@ -67,15 +64,12 @@ def rate_terms(ctx: TermContext, *, gvec, alpha=0.01, sps=False, nu=1.0e-6, cs_s
                diffusion="fourtakas", delta=0.1, xsph=None, periodic_axis=None, period=None, visc_bound=1.0,
                tensile=None) -> list:
     """The enabled terms, in the order their contributions are added."""
-    if diffusion not in DIFFUSION_KINDS:
-        raise ValueError(f"diffusion must be one of {DIFFUSION_KINDS}")
     if sps and ctx.dp is None:
         raise ValueError("sps needs dp (the Smagorinsky filter length)")
     if visc_bound < 0.0:
         raise ValueError("visc_bound must be >= 0")
-    if tensile is not None and (tensile < 0.0 or ctx.dp is None):
-        raise ValueError("tensile needs an epsilon >= 0 and dp")
-    extras = [make_tensile(ctx, tensile)] if tensile else []
+    artificial_pressure = make_tensile(ctx, tensile) if tensile is not None else None  # (checks eps and dp)
+    extras = [artificial_pressure] if tensile else []
     if alpha is not None and alpha != 0.0:
         extras.append(make_artificial_viscosity(ctx, alpha, visc_bound))
     terms = [make_continuity(ctx), make_pressure_gradient(ctx, extras)]
