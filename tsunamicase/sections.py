@@ -89,9 +89,10 @@ def validate_solver(raw) -> SolverOptions:
     return model.model_validate(raw)
 
 
-def request_owners() -> dict[str, tuple[str, str]]:
+def request_owners(plugins=None) -> dict[str, tuple[str, str]]:
     """``requests.<key>`` -> (the effect it asks for, the plugin that owns it), from the manifests."""
-    return {k: (d.get("effect", ""), n) for n, p in discover().items() for k, d in p.requests.items()}
+    plugins = discover() if plugins is None else plugins
+    return {k: (d.get("effect", ""), n) for n, p in plugins.items() for k, d in p.requests.items()}
 
 
 def validate_requests(base, raw):
@@ -100,7 +101,7 @@ def validate_requests(base, raw):
     if isinstance(raw, base):
         return raw
     plugins = discover()
-    owners = {k: v for k, v in request_owners().items() if k not in base.model_fields}
+    owners = {k: v for k, v in request_owners(plugins).items() if k not in base.model_fields}
     given = tuple(sorted(k for k in raw if k in owners)) if isinstance(raw, dict) else ()
     types = tuple((k, owners[k][1], plugins[owners[k][1]].requests[k]["type"]) for k in given)
 
