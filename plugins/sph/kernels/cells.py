@@ -34,7 +34,9 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 from numba import prange
+
 from ._memo import memoize_factory
+from .jit import kernel
 
 
 @dataclass
@@ -107,7 +109,7 @@ def make_cells(dim: int, periodic_axis: int | None = None, reach: int = 1):
             k = n - 1
         return k
 
-    @numba.njit(cache=False)
+    @kernel()
     def point_cell(x, lo, inv_cell, ncell):
         c = 0
         stride = 1
@@ -117,7 +119,7 @@ def make_cells(dim: int, periodic_axis: int | None = None, reach: int = 1):
             stride *= ncell[d]
         return c
 
-    @numba.njit(cache=False, parallel=True)
+    @kernel(parallel=True)
     def _cell_index(pos, lo, inv_cell, ncell, out):
         for i in prange(pos.shape[0]):
             c = 0
@@ -128,7 +130,7 @@ def make_cells(dim: int, periodic_axis: int | None = None, reach: int = 1):
                 stride *= ncell[d]
             out[i] = c
 
-    @numba.njit(cache=False)
+    @kernel()
     def build_cells(pos, lo, inv_cell, ncell):
         n = pos.shape[0]
         ntot = 1
@@ -157,7 +159,7 @@ def make_cells(dim: int, periodic_axis: int | None = None, reach: int = 1):
             fill[c] = k + 1
         return cell_sorted, perm, cell_start, cell_end
 
-    @numba.njit(cache=False)
+    @kernel()
     def cell_segments(c, cell_start, cell_end, ncell, segs, slot):
         """Fill ``segs[slot, :, :]`` with the candidate ranges of cell ``c``'s neighbourhood."""
         n0 = ncell[0]
@@ -209,7 +211,7 @@ def make_cells(dim: int, periodic_axis: int | None = None, reach: int = 1):
                 segs[slot, row, 0] = cell_start[base + x0]
                 segs[slot, row, 1] = cell_end[base + x1]
 
-    @numba.njit(cache=False, parallel=True)
+    @kernel(parallel=True)
     def build_segments(cell_start, cell_end, ncell, cell_sorted):
         n = cell_sorted.shape[0]
         slot = np.empty(n, np.int64)
@@ -279,7 +281,7 @@ def make_wrap(axis: int, lo: float, period: float):
     LO = float(lo)
     L = float(period)
 
-    @numba.njit(cache=False, parallel=True)
+    @kernel(parallel=True)
     def wrap(pos):
         for i in prange(pos.shape[0]):
             x = pos[i, AX] - LO

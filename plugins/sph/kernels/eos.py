@@ -11,10 +11,11 @@ is the density whose Tait pressure equals rho0 g depth (the usual hydrostatic in
 """
 from __future__ import annotations
 
-import numba
 import numpy as np
 from numba import prange
+
 from ._memo import memoize_factory
+from .jit import kernel
 
 
 def tait_B(rho0: float, c0: float, gamma: float = 7.0) -> float:
@@ -30,7 +31,7 @@ def make_tait(rho0: float, c0: float, gamma: float = 7.0):
     B = tait_B(RHO0, float(c0), G)
     SEVEN = G == 7.0
 
-    @numba.njit(cache=False)
+    @kernel()
     def pressure(rho):
         x = rho * INV_RHO0
         if SEVEN:
@@ -38,11 +39,11 @@ def make_tait(rho0: float, c0: float, gamma: float = 7.0):
             return B * (x2 * x2 * x2 * x - 1.0)
         return B * (x**G - 1.0)
 
-    @numba.njit(cache=False)
+    @kernel()
     def density(p):
         return RHO0 * (1.0 + p / B) ** INV_G
 
-    @numba.njit(cache=False, parallel=True)
+    @kernel(parallel=True)
     def pressure_all(rho, out):
         for i in prange(rho.shape[0]):
             out[i] = pressure(rho[i])

@@ -30,6 +30,7 @@ import numpy as np
 
 from ._memo import memoize_factory
 from .cells import make_point_search
+from .jit import kernel
 
 
 @dataclass(frozen=True)
@@ -64,7 +65,7 @@ def make_gather(pair, dim: int, h: float, periodic_axis: int | None = None, peri
                 acc = pair(acc, own, j, dx, dy, dz, r2, data)
         return acc
 
-    @numba.njit(cache=False)
+    @kernel()
     def fold_at(own, point, cell_start, cell_end, lo, inv_cell, ncell, pos, acc, data):
         segs = np.empty((1, NSEG, 2), np.int64)
         cell_segments(point_cell(point, lo, inv_cell, ncell), cell_start, cell_end, ncell, segs, 0)

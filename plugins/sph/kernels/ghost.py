@@ -30,9 +30,10 @@ import numba
 import numpy as np
 from numba import prange
 
-from .gather import make_gather
-from .smoothing import make_kernel
 from ._memo import memoize_factory
+from .gather import make_gather
+from .jit import kernel
+from .smoothing import make_kernel
 
 
 @numba.njit(cache=True)
@@ -106,7 +107,7 @@ def make_ghost_density(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
 
     moments_at = make_gather(moments, dim, h, periodic_axis, period, reach, skip=solid).fold_at
 
-    @numba.njit(cache=False, parallel=True)
+    @kernel(parallel=True)
     def ghost_density(points, back, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell,
                       wet_limit, det_limit, rho_out, grad_out, order_out):
         for k in prange(points.shape[0]):

@@ -39,9 +39,10 @@ import numba
 import numpy as np
 from numba import prange
 
-from .gather import make_gather
-from .smoothing import make_kernel
 from ._memo import memoize_factory
+from .gather import make_gather
+from .jit import kernel
+from .smoothing import make_kernel
 
 
 @memoize_factory
@@ -54,7 +55,7 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
     REACH = int(reach)
     SUPP = 2.0 * float(h)
 
-    @numba.njit(cache=False)
+    @kernel()
     def _check_grid(inv_cell):
         for d in range(inv_cell.shape[0]):
             if REACH / inv_cell[d] < SUPP * (1.0 - 1e-12):
@@ -91,7 +92,7 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
     sample_at = make_gather(sample_pair, dim, h, periodic_axis, period, reach, skip=solid_unless_wanted).fold_at
     fluid_sum_at = make_gather(fluid_sum_pair, dim, h, periodic_axis, period, reach, skip=solid).fold_at
 
-    @numba.njit(cache=False, parallel=True)
+    @kernel(parallel=True)
     def sample_points(points, pos, vel, rho, press, mass, kind, cell_start, cell_end, lo, inv_cell, ncell,
                       kc_limit, open_min, p_out, v_out, ksum_out, solid_out):
         _check_grid(inv_cell)
@@ -114,14 +115,14 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
                 for d in range(pos.shape[1]):
                     v_out[k, d] = 0.0
 
-    @numba.njit(cache=False, parallel=True)
+    @kernel(parallel=True)
     def kernel_sum_points(points, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, out):
         _check_grid(inv_cell)
         for k in prange(points.shape[0]):
             out[k] = fluid_sum_at(0, points[k], cell_start, cell_end, lo, inv_cell, ncell, pos, 0.0,
                                   (rho, mass, kind))
 
-    @numba.njit(cache=False, parallel=True)
+    @kernel(parallel=True)
     def elevation(gauges, z0, z1, dz, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell,
                   threshold, out):
         _check_grid(inv_cell)

@@ -43,6 +43,7 @@ from ._memo import memoize_factory
 from .continuity import make_boundary_continuity, make_continuity
 from .diffusion import make_diffusion
 from .gather import make_gather
+from .jit import kernel
 from .momentum import make_pressure_gradient, make_tensile
 from .smoothing import make_kernel
 from .terms import Arrays, Own, Pair, TermContext, chain, has_slot
@@ -166,7 +167,7 @@ def compose_rates(ctx: TermContext, terms, gvec, *, xsph_eps=None, periodic_axis
     skip_fixed, boundary_pair = make_boundary_continuity(ctx)
     boundary = make_gather(boundary_pair, ctx.dim, ctx.h, periodic_axis, period, skip=skip_fixed).fold
 
-    @numba.njit(cache=False, parallel=True)
+    @kernel(parallel=True)
     def rates(pos, vel, rho, press, mass, kind, slot, segs, acc, drho, mu, xsph_out):
         n = pos.shape[0]
         if HAS_PRE:

@@ -15,9 +15,10 @@ import math
 import numba
 from numba import prange
 
-from .gather import make_gather
-from .smoothing import make_kernel
 from ._memo import memoize_factory
+from .gather import make_gather
+from .jit import kernel
+from .smoothing import make_kernel
 
 
 @memoize_factory
@@ -40,7 +41,7 @@ def make_shepard(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
 
     fold = make_gather(pair, dim, h, periodic_axis, period, skip=other_fluid).fold
 
-    @numba.njit(cache=False, parallel=True)
+    @kernel(parallel=True)
     def shepard(pos, rho, mass, kind, slot, segs, rho_out):
         for i in prange(pos.shape[0]):
             if kind[i] != 0:

@@ -20,7 +20,9 @@ from __future__ import annotations
 import math
 
 import numba
+
 from ._memo import memoize_factory
+from .jit import kernel
 
 SUPPORT_FACTOR = 2.0  # support radius = SUPPORT_FACTOR * h for every kernel
 KERNELS: dict[str, type["SmoothingKernel"]] = {}
@@ -135,7 +137,7 @@ def make_kernel(kind: str = "wendland", dim: int = 2, h: float = 1.0):
 def _within_support(fn, c, inv_h):
     """``k(r) = fn(r/h, c)`` inside the support 2h, 0 outside."""
 
-    @numba.njit(cache=False, fastmath=False)
+    @kernel(fastmath=False)
     def k(r):
         q = r * inv_h
         if q >= 2.0:

@@ -12,10 +12,11 @@ from __future__ import annotations
 
 import math
 
-import numba
 import numpy as np
 from numba import prange
+
 from ._memo import memoize_factory
+from .jit import kernel
 
 _NCHUNK = 64
 
@@ -26,7 +27,7 @@ def make_timestep(h: float, c0: float, cfl: float = 0.2):
     C0 = float(c0)
     CFL = float(cfl)
 
-    @numba.njit(cache=False, parallel=True)
+    @kernel(parallel=True)
     def timestep(acc, mu, kind):
         n = acc.shape[0]
         dim = acc.shape[1]

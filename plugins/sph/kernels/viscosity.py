@@ -21,6 +21,7 @@ import numba
 from numba import prange
 
 from .gather import make_gather
+from .jit import kernel
 from .terms import Term, TermContext
 
 
@@ -105,7 +106,7 @@ def make_sps(ctx: TermContext, *, dp: float, cs: float = 0.12, blin: float = 0.0
 
     fold = make_gather(gradient, ctx.dim, ctx.h, periodic_axis, period, skip=not_self).fold
 
-    @numba.njit(cache=False, parallel=True)
+    @kernel(parallel=True)
     def sps_stress(pos, vel, rho, mass, kind, slot, segs, tau):
         for i in prange(pos.shape[0]):
             for k in range(NT):

@@ -21,11 +21,11 @@ Tait^-1 is ``make_tait``'s ``density``.
 """
 from __future__ import annotations
 
-import numba
 from numba import prange
 
 from ._memo import memoize_factory
 from .eos import make_tait
+from .jit import kernel
 
 
 @memoize_factory
@@ -34,7 +34,7 @@ def make_wall_density(rho0: float, c0: float, gamma: float = 7.0, g: float = 9.8
     RHO0 = float(rho0)
     RHO0_G = RHO0 * float(g)
 
-    @numba.njit(cache=False, parallel=True)
+    @kernel(parallel=True)
     def from_ghost(rho, idx, ghost_z, p_ghost, ks, wet):
         for k in prange(idx.shape[0]):
             if ks[k] < wet:
@@ -43,13 +43,13 @@ def make_wall_density(rho0: float, c0: float, gamma: float = 7.0, g: float = 9.8
             p = p_ghost[k] + RHO0_G * ghost_z[k]
             rho[idx[k]] = density(p if p > 0.0 else 0.0)
 
-    @numba.njit(cache=False, parallel=True)
+    @kernel(parallel=True)
     def from_linear(rho, idx, rho_ghost, order):
         for k in prange(idx.shape[0]):
             r = rho_ghost[k] if order[k] >= 0 else RHO0
             rho[idx[k]] = r if r > RHO0 else RHO0
 
-    @numba.njit(cache=False, parallel=True)
+    @kernel(parallel=True)
     def raise_to_own(rho, idx, z, p_own, ks_own):
         for k in prange(idx.shape[0]):
             if ks_own[k] <= 0.0:

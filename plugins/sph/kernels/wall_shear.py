@@ -32,9 +32,10 @@ import math
 import numba
 import numpy as np
 
-from .gather import make_gather
-from .smoothing import make_kernel
 from ._memo import memoize_factory
+from .gather import make_gather
+from .jit import kernel
+from .smoothing import make_kernel
 
 KAPPA = 0.41
 B_LOG = 5.2
@@ -91,7 +92,7 @@ def make_wall_shear(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
 
     share_at = make_gather(share, dim, h, periodic_axis, period, reach, skip=solid).fold_at
 
-    @numba.njit(cache=False)
+    @kernel()
     def wall_shear(nodes, normal, y, v_wall, area, v_node, ks, wet, nu, rho0, pos, rho, kind, cell_start,
                    cell_end, lo, inv_cell, ncell, acc, tau_out):
         ut = np.empty(DIM)

@@ -1,0 +1,76 @@
+"""The decorator of the kernels a factory builds: ``numba.njit`` with an on-disk cache that works
+for closures.
+
+numba caches a closure under a hash of its cells' pickled contents, and a jitted function in a cell
+pickles with a fresh uuid in every process: the cache of a factory's kernel (which closes over the
+jitted terms it composes) would never be hit again. :class:`StableCache` keys it instead on a
+fingerprint of everything the compiled code depends on: the function's bytecode and constants, the
+globals it names, its cells' values, and, recursively, the same of every function or jitted
+function among them. Two processes building the same configuration then share one compilation in
+``__pycache__`` (measured in docs/sph.md, "Compilation"); a change to any code a kernel inlines
+changes its key (and an edit of the file holding the factory empties the index, as numba does). A
+value that cannot be fingerprinted exactly is pickled: at worst a miss, never a wrong hit.
+
+``TSUNAMICASE_NUMBA_CACHE=0`` turns the disk cache off (each process compiles, as before).
+"""
+from __future__ import annotations
+
+import hashlib
+import os
+import pickle
+import types
+
+import numba
+import numpy as np
+from numba.core.caching import FunctionCache
+from numba.core.dispatcher import Dispatcher
+
+ENABLED = os.environ.get("TSUNAMICASE_NUMBA_CACHE", "1") != "0"
+
+
+def fingerprint(obj, memo: dict | None = None):
+    """A nested tuple of plain values that changes whenever ``obj``'s compiled code would."""
+    memo = {} if memo is None else memo
+    key = id(obj)
+    if key in memo:
+        return memo[key]
+    memo[key] = ("cycle",)
+    if isinstance(obj, Dispatcher):
+        out = ("jit", fingerprint(obj.py_func, memo), repr(sorted(obj.targetoptions.items())))
+    elif isinstance(obj, types.FunctionType):
+        code = obj.__code__
+        names = tuple((n, fingerprint(obj.__globals__[n], memo)) for n in code.co_names if n in obj.__globals__)
+        cells = tuple(fingerprint(c.cell_contents, memo) for c in (obj.__closure__ or ()))
+        out = ("function", obj.__module__, obj.__qualname__, fingerprint(code, memo), names, cells)
+    elif isinstance(obj, types.CodeType):
+        out = ("code", obj.co_code, tuple(fingerprint(c, memo) for c in obj.co_consts), obj.co_names)
+    elif isinstance(obj, types.ModuleType):
+        out = ("module", obj.__name__)
+    elif isinstance(obj, (tuple, list, frozenset)):
+        out = (type(obj).__name__, tuple(fingerprint(x, memo) for x in obj))
+    elif isinstance(obj, np.ndarray):
+        out = ("ndarray", obj.dtype.str, obj.shape, obj.tobytes())
+    elif obj is None or isinstance(obj, (bool, int, float, complex, str, bytes, np.generic)):
+        out = (type(obj).__name__, repr(obj))
+    elif isinstance(obj, type):
+        out = ("type", obj.__module__, obj.__qualname__, repr(getattr(obj, "_fields", None)))
+    else:
+        out = ("pickle", pickle.dumps(obj))
+    memo[key] = out
+    return out
+
+
+class StableCache(FunctionCache):
+    def _index_key(self, sig, codegen):
+        digest = hashlib.sha256(repr(fingerprint(self._py_func)).encode()).hexdigest()
+        return (sig, codegen.magic_tuple(), digest)
+
+
+def kernel(**options):
+    """``@kernel(parallel=True)``: ``numba.njit(**options)`` cached on disk under :class:`StableCache`."""
+    def decorate(fn):
+        dispatcher = numba.njit(**options)(fn)
+        if ENABLED:
+            dispatcher._cache = StableCache(fn)
+        return dispatcher
+    return decorate
