@@ -35,6 +35,8 @@ VARIABLES: dict[str, tuple[tuple[str, ...], str, str]] = {
     "mass": (("time",), "kg", "fluid mass"),
     "kinetic_energy": (("time",), "J", "fluid kinetic energy"),
     "potential_energy": (("time",), "J", "fluid potential energy relative to z = 0"),
+    "energy_total": (("time",), "J", "fluid kinetic plus potential energy (relative to z = 0)"),
+    "work_boundaries": (("time",), "J", "work done on the fluid by the moving boundaries (a wave paddle) since t = 0"),
     "density_deviation_max": (("time",), "1", "max abs(rho/rho0 - 1) over fluid particles"),
     "n_outside": (("time",), "1", "fluid particles outside the domain"),
     "n_through_walls": (("time",), "1", "fluid particles past a tank wall or the floor by more than dp/2 (behind "
@@ -43,6 +45,7 @@ VARIABLES: dict[str, tuple[tuple[str, ...], str, str]] = {
 }
 
 PER_METRE_2D = {"force": "N m-1", "mass": "kg m-1", "kinetic_energy": "J m-1", "potential_energy": "J m-1",
+                "energy_total": "J m-1", "work_boundaries": "J m-1",
                 "probe_tributary": "m"}
 
 

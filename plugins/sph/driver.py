@@ -35,17 +35,24 @@ from .output import build_dataset, write_vtk
 CHECKPOINT = "sph_state.npz"
 
 
+NONFINITE, DENSITY = 1, 2  # what check_state found
+
+
 @numba.njit(cache=True)
-def first_nonfinite(pos, vel, rho):
-    """Index of the first particle with a non-finite position, velocity or density, else -1."""
+def check_state(pos, vel, rho, kind, rho_lo, rho_hi):
+    """(index, what) of the first particle with a non-finite position, velocity or density
+    (NONFINITE), or a fluid particle whose density is outside [rho_lo, rho_hi] (DENSITY); (-1, 0)."""
     n, d = pos.shape
     for i in range(n):
-        if not math.isfinite(rho[i]):
-            return i
+        r = rho[i]
+        if not math.isfinite(r):
+            return i, NONFINITE
         for k in range(d):
             if not (math.isfinite(pos[i, k]) and math.isfinite(vel[i, k])):
-                return i
-    return -1
+                return i, NONFINITE
+        if kind[i] == 0 and (r < rho_lo or r > rho_hi):
+            return i, DENSITY
+    return -1, 0
 
 
 class SPHRun:
@@ -105,6 +112,13 @@ class SPHRun:
         self.measure = Measurements(scene, effects, self.grid, self.h, o.kernel, offset, o.probe_wet_threshold)
         n_out = int(math.floor(scene.t_end / scene.output_interval + 1e-9))
         self.times = np.arange(n_out + 1) * scene.output_interval
+        self.rho_lo = scene.rho0 * (1.0 - o.density_guard)
+        self.rho_hi = scene.rho0 * (1.0 + o.density_guard)
+        # the work of the moving boundaries on the fluid (the energy budget), only where one moves
+        self.power = self.evaluator.rates.boundary_power() if self.motion is not None else None
+        self.work = 0.0  # J (J m-1 in 2-D), trapezoidal in time over the steps
+        self.power_last = 0.0
+        self._force = np.zeros(dim)
         self.series: dict[str, list] = {}
         self.k = 0  # next output index
         self.wall_before = 0.0
@@ -117,6 +131,19 @@ class SPHRun:
         state.pos[m, 0] = state.extra["x_rest"][m] + X
         state.vel[m, 0] = U
 
+    def _add_work(self, st, dt_prev):
+        """Accumulate the work of the moving boundaries on the fluid over the last step: the power
+        from the reaction of the pair forces (kernels/boundary_force.py) at the new state, with the
+        last evaluation's cells (the particles moved by under a dt's travel since)."""
+        ev = self.evaluator
+        cl = ev.cells
+        press = np.empty_like(st.rho)
+        ev.pressure_all(st.rho, press)
+        which = np.flatnonzero(st.extra["tag"] == TAG_PADDLE)
+        p = self.power(which, st.pos, st.vel, st.rho, press, st.mass, st.kind, cl.slot, cl.segs, self._force)
+        self.work += 0.5 * (p + self.power_last) * dt_prev
+        self.power_last = p
+
     # ------------------------------------------------------------------ outputs
     def _sample(self):
         st = self.state
@@ -125,6 +152,8 @@ class SPHRun:
         self.evaluator.pressure_all(st.rho, press)
         vals = self.measure(st, press, cells, self.info["wall_lo"], self.info["wall_hi"])
         vals["dt"] = np.array(st.dt if st.dt is not None else np.nan)
+        vals["energy_total"] = vals["kinetic_energy"] + vals["potential_energy"]
+        vals["work_boundaries"] = np.array(self.work)
         vals["time"] = np.array(self.times[self.k])
         for k, v in vals.items():
             self.series.setdefault(k, []).append(v)
@@ -155,12 +184,14 @@ class SPHRun:
     def _ckpt_path(self) -> Path:
         return self.ctx.checkpoint_dir / CHECKPOINT
 
-    def save_checkpoint(self, state: ParticleState, k: int, series: dict, wall: float):
+    def save_checkpoint(self, state: ParticleState, k: int, series: dict, wall: float, work=None):
+        """``work``: (work, last power) at ``state`` (default: the run's now)."""
+        work, power_last = work if work is not None else (self.work, self.power_last)
         p = self._ckpt_path()
         p.parent.mkdir(parents=True, exist_ok=True)
         arrays = {"pos": state.pos, "vel": state.vel, "rho": state.rho, "mass": state.mass, "kind": state.kind,
                   "clock": np.array([state.t, state.step, np.nan if state.dt is None else state.dt, k, wall,
-                                     self.evaluator.particle_evaluations, self.snap_k])}
+                                     self.evaluator.particle_evaluations, self.snap_k, work, power_last])}
         arrays.update({f"extra__{n}": a for n, a in state.extra.items()})
         arrays.update({f"series__{n}": np.asarray(v) for n, v in series.items()})
         tmp = p.with_name(p.name + ".tmp.npz")
@@ -172,7 +203,7 @@ class SPHRun:
         if not p.is_file():
             return False
         z = np.load(p)
-        t, step, dt, k, wall, pe, snap_k = z["clock"]
+        t, step, dt, k, wall, pe, snap_k, self.work, self.power_last = z["clock"]
         extra = {n[7:]: z[n] for n in z.files if n.startswith("extra__")}
         self.state = ParticleState(z["pos"], z["vel"], z["rho"], z["mass"], z["kind"], float(t), int(step),
                                    None if math.isnan(dt) else float(dt), extra)
@@ -193,7 +224,7 @@ class SPHRun:
             self._sample()
         t0 = time.perf_counter()
         last_ckpt = t0
-        good = (self.state.copy(), self.k, {k: list(v) for k, v in self.series.items()})
+        good = self._last_good()
         dt_start = None
         first_step_s = None
         lands = self.integrator.lands_on_outputs
@@ -209,14 +240,17 @@ class SPHRun:
                     continue
                 if remaining < st.dt:
                     st.dt = remaining
+            t_before = st.t
             self.integrator.step(st)
             if first_step_s is None:
                 first_step_s = time.perf_counter() - t0  # includes the kernels' JIT compilation
-            bad = first_nonfinite(st.pos, st.vel, st.rho)
+            bad, what = check_state(st.pos, st.vel, st.rho, st.kind, self.rho_lo, self.rho_hi)
             if bad >= 0:
                 status = STATUS_DIVERGED
-                message = self._describe(bad, st)
+                message = self._describe(bad, st) if what == NONFINITE else self._describe_density(bad, st)
                 break
+            if self.power is not None:
+                self._add_work(st, dt_prev=st.t - t_before)
             dtf, dtcv = self.integrator.last_dt_parts
             dt_nat = self.opts.cfl * min(dtf, dtcv)
             if dt_start is None:
@@ -228,7 +262,7 @@ class SPHRun:
                 break
             if st.t >= t_next - 1e-9 * (st.dt or 1.0):
                 self._sample()
-                good = (st.copy(), self.k, {k: list(v) for k, v in self.series.items()})
+                good = self._last_good()
                 ctx.progress(st.t, scene.t_end, f"t = {st.t:.4g} s")
                 now = time.perf_counter()
                 if ctx.stop_requested():
@@ -243,15 +277,27 @@ class SPHRun:
         self.first_step_s = first_step_s or 0.0
         if status == STATUS_DIVERGED:
             log.error("sph diverged: %s", message)
-            gstate, gk, gseries = good
-            self.save_checkpoint(gstate, gk, gseries, wall)
+            gstate, gk, gseries, gwork = good
+            self.save_checkpoint(gstate, gk, gseries, wall, gwork)
             self.series = gseries
         elif status == STATUS_INTERRUPTED:
             self.save_checkpoint(self.state, self.k, self.series, wall)
         return self.dataset(status, message, wall)
 
+    def _last_good(self):
+        """What a diverging run falls back to: the state, output index, series and work now."""
+        return (self.state.copy(), self.k, {k: list(v) for k, v in self.series.items()},
+                (self.work, self.power_last))
+
     def _after_output(self, _):
         self._sample()
+
+    def _describe_density(self, i, st) -> str:
+        where = ", ".join(f"{a} = {x:.4g}" for a, x in zip(self.scene.axes, st.pos[i]))
+        dev = st.rho[i] / self.scene.rho0 - 1.0
+        return (f"density of fluid particle {int(st.extra['id'][i])} at {where} m is {st.rho[i]:.6g} kg m-3 "
+                f"(rho/rho0 - 1 = {dev:+.3g}, beyond solver.sph.density_guard {self.opts.density_guard:g}) at "
+                f"t = {st.t:.6g} s (step {st.step}); last data kept up to t = {self.times[max(self.k - 1, 0)]:.6g} s")
 
     def _describe(self, i, st) -> str:
         what = "density" if not math.isfinite(st.rho[i]) else (

@@ -56,6 +56,9 @@ class SPHOptions(Strict):
     probe_wet_threshold: float = Field(0.5, gt=0, le=1, description="kernel sum below which a probe reads dry "
                                        "(DualSPHysics' KClimit) [1]")
     dt_floor: PositiveFloat = Field(1e-4, description="stop as diverged when dt < dt_floor * starting dt [1]")
+    density_guard: PositiveFloat = Field(0.3, description="stop as diverged when a fluid particle's |rho/rho0 - 1| "
+                                         "exceeds this (DualSPHysics' RhopOut window 700-1300 kg m-3 drops such "
+                                         "particles; the verification impacts peak at 10 %) [1]")
     wall_function: bool = Field(False, description="the walls' shear from the smooth-wall law of the wall (Spalding "
                                 "1961) at mDBC's ghost nodes, in place of the viscous terms between fluid and "
                                 "boundary particles (needs boundary: mdbc)")

@@ -44,8 +44,8 @@ def build_dataset(scene, series: dict[str, list], attrs: dict) -> xr.Dataset:
     if "front_position" in series:
         data_vars["front_position"] = variable("front_position", stack("front_position", ()), dim,
                                                axis=scene.axes[scene.front_axis])
-    for name in ("mass", "kinetic_energy", "potential_energy", "density_deviation_max", "n_outside", "n_through_walls",
-                 "dt"):
+    for name in ("mass", "kinetic_energy", "potential_energy", "energy_total", "work_boundaries",
+                 "density_deviation_max", "n_outside", "n_through_walls", "dt"):
         if name in series:
             data_vars[name] = variable(name, stack(name, ()), dim)
     return xr.Dataset(data_vars, coords=coords, attrs=attrs)

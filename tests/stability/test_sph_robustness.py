@@ -102,3 +102,42 @@ def test_ctrl_c_keeps_results_and_resume_completes(tmp_path):
     assert res.returncode == 0, res.stderr
     done = read_dataset(out / "sph.nc")
     assert done.attrs["status"] == "completed" and done.time.values[-1] == pytest.approx(0.3)
+
+
+def test_density_guard_stops_the_run_naming_the_particle(tmp_path):
+    # c0 = sqrt(g H): the column's hydrostatic compression alone is past the guard's window
+    # (DualSPHysics' RhopOut, 0.3): measured +0.342 at the floor, stopped at the first step; the
+    # default c0 = 10 sqrt(g H) keeps 1.2 %
+    run = make_run(tmp_path, SETS + ["solver.sph.coef_sound=1"])
+    ds = run.run()
+    assert ds.attrs["status"] == "diverged"
+    msg = ds.attrs["message"]
+    assert "density of fluid particle" in msg and "solver.sph.density_guard 0.3" in msg, msg
+    assert " x = " in msg and " z = " in msg and "t = " in msg, msg
+    assert ds.time.values[-1] <= float(ds.attrs["t_reached"])
+
+
+def test_dt_floor_stops_the_run(tmp_path):
+    # the falling column accelerates, so the step shrinks from its first value: a floor of 0.99 of it
+    # trips within the first outputs, the default 1e-4 never does on this case
+    ds = make_run(tmp_path, SETS + ["solver.sph.dt_floor=0.99"]).run()
+    assert ds.attrs["status"] == "diverged"
+    assert "time step fell to" in ds.attrs["message"] and "under 0.99 of the starting" in ds.attrs["message"]
+    assert ds.attrs["t_reached"] < 0.1
+
+
+def test_energy_budget_of_a_paddle_balances_its_work(tmp_path):
+    # solitary_flat_2d's piston makes a wave: the fluid's kinetic + potential energy rises by the work
+    # the paddle does on it (kernels/boundary_force.py), less what is dissipated. Measured at dp 0.04,
+    # 2 s: W = 459.3 J/m, E - E0 = 461.8 J/m, |E - E0 - W| at most 12.6 J/m = 2.7 % of W (the settling of
+    # the initial lattice, then the wave's elastic compression, which the budget does not hold); at dp
+    # 0.02, 3 s: 553.3 and 553.8 J/m, at most 0.9 %
+    from tests.helpers.sph_runs import run_cached
+    code, ds = run_cached("solitary_flat_2d.yaml", ("resolution.dp=0.04", "time.end=2.0", "time.output_interval=0.1"),
+                          str(tmp_path))
+    assert code == 0
+    e = ds.energy_total.values - ds.energy_total.values[0]
+    w = ds.work_boundaries.values
+    assert ds.work_boundaries.attrs["units"] == "J m-1"
+    assert w[-1] > 0.0 and np.all(np.diff(w) > -1e-9 * w[-1])  # the piston pushes: work only grows
+    assert np.abs(e - w).max() < 0.04 * w[-1], (np.abs(e - w).max(), w[-1])

@@ -33,22 +33,22 @@ The terms, one factory each (r_ab = r_a - r_b, v_ab = v_a - v_b, grad = grad_a W
 """
 from __future__ import annotations
 
-import math
-
 import numba
 import numpy as np
 from numba import prange
 
 from ._memo import memoize_factory
+from .boundary_force import compose_boundary_force
 from .continuity import make_boundary_continuity, make_continuity
 from .diffusion import make_diffusion
 from .gather import make_gather
 from .jit import kernel
 from .momentum import make_pressure_gradient, make_tensile
 from .smoothing import make_kernel
-from .terms import Arrays, Own, Pair, TermContext, chain, has_slot
+from .terms import Arrays, Own, TermContext, chain, has_slot, make_pair_record
 from .viscosity import make_artificial_viscosity, make_laminar, make_sps
 from .xsph import make_xsph
+
 
 def _gravity_vector(gravity, dim):
     g = np.asarray(gravity, np.float64)
@@ -113,6 +113,9 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
                        diffusion=diffusion, delta=delta, xsph=xsph, periodic_axis=periodic_axis, period=period,
                        visc_bound=visc_bound, tensile=tensile)
     rates = compose_rates(ctx, terms, gvec, xsph_eps=xsph, periodic_axis=periodic_axis, period=period)
+    # the reaction of the same terms on moving boundary particles (the work of a paddle): built, and
+    # compiled, only when a run with a moving boundary asks for it
+    rates.boundary_power = lambda: compose_boundary_force(ctx, terms, periodic_axis, period)
     rates.flags = dict(dim=dim, kernel=kernel_kind, h=float(h), viscosity=alpha is not None and alpha != 0.0,
                        sps=bool(sps), diffusion=diffusion, xsph=xsph is not None and xsph != 0.0,
                        periodic_axis=periodic_axis, visc_bound=float(visc_bound),
@@ -129,34 +132,24 @@ def compose_rates(ctx: TermContext, terms, gvec, *, xsph_eps=None, periodic_axis
     HAS_PRE = PREPASS is not None
     NAUX = pre[0].aux_width if pre else 1
     DIM, THREE, ZA = ctx.dim, ctx.three, ctx.za
-    H, ETA2 = ctx.h, ctx.eta2
+    H = ctx.h
     GX = float(gvec[0])
     GY = float(gvec[1]) if THREE else 0.0
     GZ = float(gvec[ZA])
     XSPH = has_slot(terms, "xsph")
     EPS = float(xsph_eps) if XSPH else 0.0
-    f_ker = ctx.f
     drho_terms = chain(terms, "drho")
     force_terms = chain(terms, "force", DIM)
     xsph_terms = chain(terms, "xsph", DIM)
 
+    pair_of = make_pair_record(ctx)
+
     @numba.njit(cache=False, inline="always")
     def fluid_pair(acc, o, j, dx, dy, dz, r2, a):
         dr, mumax, ax, ay, az, sx, sy, sz = acc
-        r = math.sqrt(r2)
-        fr = f_ker(r)
-        dvx = o.vx - a.vel[j, 0]
-        dvz = o.vz - a.vel[j, ZA]
-        dot = dvx * dx + dvz * dz
-        dvy = 0.0
-        if THREE:
-            dvy = o.vy - a.vel[j, 1]
-            dot += dvy * dy
-        inv_r2e = 1.0 / (r2 + ETA2)
-        dot_rr2 = dot * inv_r2e
-        p = Pair(j, dx, dy, dz, r2, r, fr, dvx, dvy, dvz, dot, inv_r2e, dot_rr2)
+        p = pair_of(o, j, dx, dy, dz, r2, a)
         dr = drho_terms(dr, o, p, a)
-        m_ab = H * abs(dot_rr2)
+        m_ab = H * abs(p.dot_rr2)
         if m_ab > mumax:
             mumax = m_ab
         ax, ay, az = force_terms((ax, ay, az), o, p, a)

@@ -30,6 +30,7 @@ contribution (a backend's device function): ``numba.njit(inline="always")`` on t
 """
 from __future__ import annotations
 
+import math
 from collections import namedtuple
 from dataclasses import dataclass, field
 from typing import Callable
@@ -150,6 +151,29 @@ def chain(terms, slot: str, dim: int = 3):
         if t.slot == slot:
             out = _then(out, _step(t, dim))
     return out
+
+
+def make_pair_record(ctx: TermContext):
+    """``pair_of(o, j, dx, dy, dz, r2, a) -> Pair``: what every term of the pair (a = ``o``, b = ``j``)
+    shares, computed once per pair (see :data:`Pair`)."""
+    THREE, ZA, ETA2 = ctx.three, ctx.za, ctx.eta2
+    f_ker = ctx.f
+
+    @numba.njit(cache=False, inline="always")
+    def pair_of(o, j, dx, dy, dz, r2, a):
+        r = math.sqrt(r2)
+        fr = f_ker(r)
+        dvx = o.vx - a.vel[j, 0]
+        dvz = o.vz - a.vel[j, ZA]
+        dot = dvx * dx + dvz * dz
+        dvy = 0.0
+        if THREE:
+            dvy = o.vy - a.vel[j, 1]
+            dot += dvy * dy
+        inv_r2e = 1.0 / (r2 + ETA2)
+        return Pair(j, dx, dy, dz, r2, r, fr, dvx, dvy, dvz, dot, inv_r2e, dot * inv_r2e)
+
+    return pair_of
 
 
 def has_slot(terms, slot: str) -> bool:
