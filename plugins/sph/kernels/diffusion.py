@@ -3,8 +3,16 @@
 * ``molteni`` (Molteni & Colagrossi 2009): + 2 delta h c0 sum_b V_b (rho_a - rho_b) (r_ab . grad) /
   (r^2 + eta^2);
 * ``fourtakas`` (Fourtakas et al. 2019): - 2 delta h c0 sum_b V_b ((rho_b - rho_a) - rho_ab^H)
-  (r_ab . grad) / (r^2 + eta^2), rho_ab^H = rho0 [(1 + rho0 |g| z_ab / B)^(1/gamma) - 1], z_ab =
-  z_a - z_b (evaluated by its Taylor series to O(x^4) when |x| < 0.05, x = rho0 |g| z_ab / B).
+  (r_ab . grad) / (r^2 + eta^2), rho_ab^H the hydrostatic density difference rho_b - rho_a at the
+  pair's own density: rho0 |g| z_ab / c^2(rho_ab), z_ab = z_a - z_b, c^2(rho) = c0^2 (rho / rho0)^(gamma
+  - 1) the Tait sound speed squared at rho_ab = (rho_a + rho_b) / 2 (the midpoint rule: the difference
+  of the generation's hydrostatic density, p = rho0 |g| depth, to O(x^3), x = rho0 |g| z_ab / B).
+  Fourtakas' own rho0 [(1 + x)^(1/gamma) - 1] is that difference at rho0, the free surface's: at depth
+  it is (rho / rho0)^(gamma - 1) too large (1.23 times at the bed of still water 0.2 m deep at
+  coef_sound 5, 1.06 at 10), so the term held the density gradient at the surface's and the pressure
+  gradient over rho0 |g| by as much; the fluid expanded to make up for the density the term kept
+  putting back at the bed, and still water rose steadily (0.77 mm/s at d 0.2 m, dp 0.02 m, coef_sound
+  5; 0.14 mm/s at 10), its mass unchanged. The pair's form is antisymmetric in a and b.
 
 ``make_diffusion(ctx, kind, delta, g)`` builds the named one (slot ``drho``, fluid neighbours only);
 ``DIFFUSION`` lists the names. A new variant is one ``@diffusion("name")`` factory.
@@ -47,23 +55,25 @@ def _molteni(ctx, delta, g):
 def _fourtakas(ctx, delta, g):
     D2HC = 2.0 * delta * float(ctx.h) * float(ctx.c0)
     RHO0 = float(ctx.rho0)
-    DDTGZ = RHO0 * abs(g) / tait_B(RHO0, float(ctx.c0), float(ctx.gamma))
-    INV_GAMMA = 1.0 / float(ctx.gamma)
-    T2 = INV_GAMMA * (INV_GAMMA - 1.0) / 2.0
-    T3 = T2 * (INV_GAMMA - 2.0) / 3.0
-    T4 = T3 * (INV_GAMMA - 3.0) / 4.0
+    INV_RHO0 = 1.0 / RHO0
+    GAMMA = float(ctx.gamma)
+    SEVEN = GAMMA == 7.0
+    # rho0 |g| / c0^2 = rho0 (rho0 |g| / B) / gamma: the hydrostatic density gradient at rho0
+    HYD = RHO0 * (RHO0 * abs(g) / tait_B(RHO0, float(ctx.c0), GAMMA)) / GAMMA
 
-    @numba.njit(cache=False)
-    def hydro_drho(dz):
-        # rho0 [(1 + x)^(1/gamma) - 1], x = rho0 |g| dz / B
-        x = DDTGZ * dz
-        if abs(x) < 0.05:
-            return RHO0 * x * (INV_GAMMA + x * (T2 + x * (T3 + x * T4)))
-        return RHO0 * ((1.0 + x) ** INV_GAMMA - 1.0)
+    @numba.njit(cache=False, inline="always")
+    def inv_c2_ratio(rho):
+        # c0^2 / c^2(rho) = (rho / rho0)^(1 - gamma)
+        r = rho * INV_RHO0
+        if SEVEN:
+            r2 = r * r
+            return 1.0 / (r2 * r2 * r2)
+        return r ** (1.0 - GAMMA)
 
     @ctx.jit
     def fourtakas(o, p, a):
-        drh = (a.rho[p.j] - o.rho) - hydro_drho(p.dz)
+        rb = a.rho[p.j]
+        drh = (rb - o.rho) - HYD * p.dz * inv_c2_ratio(0.5 * (o.rho + rb))
         return -(D2HC * drh * p.fr * p.r2 * p.inv_r2e * a.vol[p.j])
 
     return fourtakas
