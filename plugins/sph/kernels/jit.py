@@ -60,15 +60,25 @@ def fingerprint(obj, memo: dict | None = None):
     return out
 
 
+def digest(fn) -> str:
+    return hashlib.sha256(repr(fingerprint(fn)).encode()).hexdigest()
+
+
 class StableCache(FunctionCache):
     def _index_key(self, sig, codegen):
-        digest = hashlib.sha256(repr(fingerprint(self._py_func)).encode()).hexdigest()
-        return (sig, codegen.magic_tuple(), digest)
+        return (sig, codegen.magic_tuple(), digest(self._py_func))
 
 
 def kernel(**options):
-    """``@kernel(parallel=True)``: ``numba.njit(**options)`` cached on disk under :class:`StableCache`."""
+    """``@kernel(parallel=True)``: ``numba.njit(**options)`` cached on disk under :class:`StableCache`.
+
+    The function's qualified name gets its fingerprint's digest: numba names a compiled function's
+    symbols by qualified name, types and a per-process counter, so two configurations of one
+    factory compiled in two processes could carry the same symbol, and loading both from the cache
+    into a third made one call the other's code (a 2-D then a 3-D run in one process crashed)."""
     def decorate(fn):
+        if ENABLED:
+            fn.__qualname__ = f"{fn.__qualname__}_{digest(fn)[:16]}"
         dispatcher = numba.njit(**options)(fn)
         if ENABLED:
             dispatcher._cache = StableCache(fn)
