@@ -25,12 +25,22 @@ if "PYTEST_XDIST_WORKER" in os.environ:
 BEYOND_CI = os.environ.get("TSUNAMICASE_BEYOND_CI", "") == "1"
 
 
+def pytest_itemcollected(item):
+    """A solver run of minutes (``long``) or beyond CI (``beyond_ci``) belongs to the validation tier;
+    the marker is added here, before ``-m`` deselects, so that ``-m 'not validation'`` (the default,
+    README's test command) leaves them out and ``-m validation`` runs them."""
+    if item.get_closest_marker("long") or item.get_closest_marker("beyond_ci"):
+        item.add_marker(pytest.mark.validation)
+
+
 def pytest_collection_modifyitems(config, items):
-    """The solver runs of minutes (marker ``long(seconds)``) first, longest first, so that under -n 2
+    """The solver runs of minutes (marker ``long(seconds)``, validation tier) and of tens of seconds
+    (``heavy(seconds)``, fast tier) first, longest first, so that under -n 2
     the workers do not end with two of them back to back on one worker; the rest keep their order.
     Runs marked ``beyond_ci(seconds)`` skip unless TSUNAMICASE_BEYOND_CI=1."""
     def cost(item):
-        mark = item.get_closest_marker("long") or item.get_closest_marker("beyond_ci")
+        mark = (item.get_closest_marker("long") or item.get_closest_marker("beyond_ci")
+                or item.get_closest_marker("heavy"))
         return -float(mark.args[0]) if mark else 0.0
     items.sort(key=cost)
     if not BEYOND_CI:

@@ -4,11 +4,16 @@ from __future__ import annotations
 
 import csv
 
+import pytest
+
 from typer.testing import CliRunner
 
 from tsunamicase.cli import app
 
 
+# two dam-break runs (16 s cold, most of it compiling): the validation tier
+@pytest.mark.validation
+@pytest.mark.heavy(18)
 def test_bench_two_resolutions(tmp_path, cases_dir):
     res = CliRunner().invoke(app, ["bench", str(cases_dir / "dambreak_2d.yaml"), "--dp", "0.04,0.02",
                                    "--set", "time.end=0.1", "--out", str(tmp_path)])

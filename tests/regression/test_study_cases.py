@@ -96,7 +96,14 @@ def test_cases_validate(case):
         assert all(any(a in msg for a in allowed) for _, msg in scene.warnings), (sets, scene.warnings)
 
 
-@pytest.mark.parametrize("run_id", list(RUNS))
+# the 3-D scenes' smoke runs (about 20 s each, most of it compiling) run in the validation tier: the fast
+# tier steps a 3-D scene in tests/stability/test_hard_cases.py (box_3d)
+THREE_D = {"cube_bore", "shielding", "cylinder"}
+
+
+@pytest.mark.heavy(15)
+@pytest.mark.parametrize("run_id", [pytest.param(r, marks=pytest.mark.validation) if r in THREE_D else r
+                                    for r in RUNS])
 def test_case_runs_at_ci_setting(run_id, tmp_path):
     case, sets, names = RUNS[run_id]
     loaded = load_case(CASES / case, sets)

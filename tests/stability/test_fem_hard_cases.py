@@ -8,13 +8,12 @@ A uniform pressure of 1 kPa is applied at t = 0 and held. Undamped, the run must
 measurement, in the comments): finite displacements, the energy budget (kinetic + strain never
 above the work of the load by more than 1 %: the central-difference scheme conserves a shadow
 energy, it makes none), and the tip within twice its static deflection (a step load's dynamic
-amplification is at most 2 for a linear system), over 20 first-mode periods.
+amplification is at most 2 for a linear system), over 12 first-mode periods.
 """
 from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from tsunamicase_fem.assembly import build_model
 from tsunamicase_fem.bcs import fixed_mask, named_sets
 from tsunamicase_fem.explicit import LoadSet, critical_step
@@ -24,7 +23,7 @@ from tsunamicase_fem.mesh import append, merge_nodes, rectangle
 from tsunamicase_fem.modal import modes, static
 from tsunamicase_fem.transient import TransientOptions, run_transient
 
-pytestmark = pytest.mark.xdist_group("fem_stiff_soft")
+pytestmark = [pytest.mark.xdist_group("fem_stiff_soft"), pytest.mark.heavy(25)]
 
 STEEL = Material.isotropic(200e9, 0.3, 7850.0)
 TIMBER = Material.isotropic(10e9, 0.3, 500.0)
@@ -71,13 +70,13 @@ def broken(res, tip, u_static) -> list[str]:
 
 def _run(strip, factor):
     mod, load, tip, us, T1, dt_crit = strip
-    return run_transient(mod, load, 20 * T1, T1 / 20,
+    return run_transient(mod, load, 12 * T1, T1 / 20,
                          TransientOptions(dt=factor * dt_crit, guard=False, power_iters=0))
 
 
 def test_stiff_soft_strip_just_under_its_critical_step(strip):
-    # measured: completed (175,200 steps), kinetic + strain never above the work (max excess 0.0, at
-    # t = 0), tip 2.0015 x static
+    # measured: completed (105,120 steps), kinetic + strain never above the work (max excess 0.0, at
+    # t = 0), tip 2.0008 x static
     res = _run(strip, 0.95)
     assert broken(res, strip[2], strip[3]) == []
 

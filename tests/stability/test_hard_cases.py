@@ -8,8 +8,8 @@ that must fail each one (measured: what it broke):
 * ``box_3d``: a 3-D dam break into Kleefsman's sharp-cornered box, the water started 0.4 m from it.
   Broken by one boundary layer in place of four: 28 particles leave the tank, the mass drops 6 kg;
 * ``corner_2d``: a 2-D dam break into the corner between the floor and a 0.15 m step. Broken by
-  neither density diffusion nor viscosity: the density guard stops it at 0.38 s (-0.302 at the
-  sheet thrown off the step);
+  neither density diffusion nor viscosity: |rho/rho0 - 1| 0.204, over 0.15 (at dp 0.01 the density
+  guard stopped it at 0.38 s, -0.302 in the sheet thrown off the step);
 * ``breaking_dry_beach``: a solitary wave H/h0 0.5 breaking on Synolakis' 1:19.85 beach and running
   up it dry as a thin film, from a piston at the stroke speed that wave needs (0.7 m/s). Broken by a
   sound speed of 2 sqrt(g h): the guard stops it at 0.82 s, a particle through the paddle;
@@ -31,7 +31,7 @@ KLEEFSMAN_NEAR = ("resolution.dp=0.06", "time.end=0.5", "time.output_interval=0.
                   "domain.tank.min=[0.4, 0.2, 0.0]", "domain.tank.max=[1.8, 0.8, 0.7]",
                   "water=[{block: {min: [1.2, 0.2, 0.0], max: [1.8, 0.8, 0.55]}}]",
                   "requests.elevation=[]")
-CORNER = ("resolution.dp=0.01", "time.end=0.8", "time.output_interval=0.01", "domain.tank.max=[1.6, 1.5]",
+CORNER = ("resolution.dp=0.015", "time.end=0.8", "time.output_interval=0.01", "domain.tank.max=[1.6, 1.5]",
           "structures=[{name: step, box: {center: [1.0, 0.0], size: [0.2, 0.15]}}]")
 D = 0.3
 TOE = -19.85 * D
@@ -51,7 +51,7 @@ HARD = {
     # energy excess 0.0028, dt down to 0.54 of the first
     "box_3d": ("kleefsman_3d.yaml", KLEEFSMAN_NEAR, Bounds(density=0.11, energy=0.01, height=0.55),
                ("no boundary layers to hold the water", ("solver.sph.boundary_layers=1",))),
-    # measured: 2,288 particles (800 fluid), 6,118 steps, 16 s; 0.099, 0.0016, 0.66
+    # measured: 1,350 particles (351 fluid), 4,155 steps, 10 s; 0.108, 0.0017, 0.60
     "corner_2d": ("dambreak_2d.yaml", CORNER, Bounds(density=0.15, energy=0.01, height=0.4),
                   ("no density diffusion, no viscosity",
                    ("solver.sph.density_diffusion=null", "solver.sph.viscosity.artificial=null"))),
@@ -65,6 +65,7 @@ HARD = {
 }
 
 
+@pytest.mark.heavy(25)
 @pytest.mark.parametrize("name", list(HARD))
 def test_hard_case_keeps_its_invariants(name, tmp_path):
     case, sets, bounds, _ = HARD[name]

@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from tests.helpers.sph_runs import run_cached
 from tsunamicase.caseio import load_case
 from tsunamicase.plugin_api import RunContext
 from tsunamicase.results import read_dataset
@@ -79,6 +80,7 @@ def test_nonfinite_value_stops_run_and_keeps_last_good_state(tmp_path):
     assert np.all(np.isfinite(ck["vel"]))  # the last good state, not the poisoned one
 
 
+@pytest.mark.heavy(25)
 def test_ctrl_c_keeps_results_and_resume_completes(tmp_path):
     case = ROOT / "cases" / "dambreak_2d.yaml"
     out = tmp_path / "run"
@@ -126,15 +128,17 @@ def test_dt_floor_stops_the_run(tmp_path):
     assert ds.attrs["t_reached"] < 0.1
 
 
+@pytest.mark.heavy(15)
 def test_energy_budget_of_a_paddle_balances_its_work(tmp_path):
     # solitary_flat_2d's piston makes a wave: the fluid's kinetic + potential energy rises by the work
     # the paddle does on it (kernels/boundary_force.py), less what is dissipated. Measured at dp 0.04,
-    # 2 s: W = 459.3 J/m, E - E0 = 461.8 J/m, |E - E0 - W| at most 12.6 J/m = 2.7 % of W (the settling of
-    # the initial lattice, then the wave's elastic compression, which the budget does not hold); at dp
-    # 0.02, 3 s: 553.3 and 553.8 J/m, at most 0.9 %
-    from tests.helpers.sph_runs import run_cached
-    code, ds = run_cached("solitary_flat_2d.yaml", ("resolution.dp=0.04", "time.end=2.0", "time.output_interval=0.1"),
-                          str(tmp_path))
+    # 2 s, the flume cut to 3 m, DBC (the case's mDBC compiles twice as long, same budget): W = 455.0
+    # J/m, E - E0 = 465.0 J/m, |E - E0 - W| at most 10.0 J/m = 2.2 % of W (the settling of the initial
+    # lattice, then the wave's elastic compression, which the budget does not hold); the whole flume
+    # with mDBC at dp 0.02, 3 s: 553.3 and 553.8 J/m, at most 0.9 %
+    code, ds = run_cached("solitary_flat_2d.yaml", ("resolution.dp=0.04", "time.end=2.0", "time.output_interval=0.1",
+                                                    "domain.tank.max=[3.0, 0.8]", "requests.elevation=[]",
+                                                    "solver.sph.boundary=dbc"), str(tmp_path))
     assert code == 0
     e = ds.energy_total.values - ds.energy_total.values[0]
     w = ds.work_boundaries.values

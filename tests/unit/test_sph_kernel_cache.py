@@ -10,6 +10,8 @@ import os
 import subprocess
 import sys
 
+import pytest
+
 SCRIPT = """
 import json, sys
 import numpy as np
@@ -41,6 +43,7 @@ def _run(cache_dir, *dims):
     return {int(k): v for k, v in json.loads(res.stdout.strip().splitlines()[-1]).items()}
 
 
+@pytest.mark.heavy(15)
 def test_two_configurations_cached_apart_load_together(tmp_path):
     alone = {**_run(tmp_path, 2), **_run(tmp_path, 3)}
     assert alone[2][2] == 0 and alone[3][2] == 0          # compiled (and written to the cache)

@@ -162,8 +162,16 @@ CONFIGS = [
 ]
 
 
-@pytest.mark.parametrize("dim", [2, 3])
-@pytest.mark.parametrize("cfg", CONFIGS, ids=lambda c: "-".join(f"{k}={v}" for k, v in c.items()))
+# Every configuration in 3-D (where the y components are compiled too); in 2-D the default one (index 2)
+# and the one with the most terms (6) in the fast tier, the rest in the validation tier: each is a
+# compilation of its own (5-12 s), and the 2-D and 3-D kernels differ only in the components compiled
+FAST_2D = (2, 6)
+RATE_CASES = [pytest.param(dim, cfg, id=f"{'-'.join(f'{k}={v}' for k, v in cfg.items())}-{dim}",
+                           marks=() if dim == 3 or i in FAST_2D else pytest.mark.validation)
+              for i, cfg in enumerate(CONFIGS) for dim in (2, 3)]
+
+
+@pytest.mark.parametrize("dim, cfg", RATE_CASES)
 def test_rates_match_bruteforce(dim, cfg):
     dp = 0.01
     n = 200 if dim == 2 else 216

@@ -79,6 +79,7 @@ def test_hydrostatic_pressure_and_rest(hydrostatic):
     assert_at_rest(hydrostatic)
 
 
+@pytest.mark.long(45)
 def test_mdbc_first_order_keeps_the_tank_at_rest(tmp_path):
     # mDBC's first-order ghost density (kernels/ghost.py) on the same tank, coarser and shorter.
     # Measured at H/dp = 10 to 4 s: bottom probe +0.97 % (zeroth order +1.29 %), rms speed 2e-4
