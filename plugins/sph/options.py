@@ -21,7 +21,8 @@ class Viscosity(Strict):
 
 
 class DensityDiffusion(Strict):
-    kind: Literal["fourtakas", "molteni", "none"] = Field("fourtakas", description="delta-SPH variant")
+    kind: Literal["fourtakas", "fourtakas_pair", "molteni", "none"] = Field(
+        "fourtakas", description="delta-SPH variant (kernels/diffusion.py: fourtakas_pair keeps still water level)")
     delta: float = Field(0.1, ge=0, description="delta coefficient [1]")
 
 

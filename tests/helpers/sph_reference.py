@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from tsunamicase_sph.kernels import CellGrid, kernel_alpha
+from tsunamicase_sph.kernels import CellGrid, kernel_alpha, tait_B
 
 
 def ref_kernel(kind, dim, h, r):
@@ -93,8 +93,12 @@ def ref_rates(pos, vel, rho, press, mass, kind, *, dim, kk, h, rho0, c0, g, alph
             term = 2 * delta * h * c0 * vb * (rho[:, None] - rho[None, :]) * rdot / (r2 + eta2)
         else:
             zab = d[..., -1]
-            # the hydrostatic difference rho_b - rho_a at the pair's mean density (kernels/diffusion.py)
-            rh = rho0 * abs(g[-1]) / c0 ** 2 * zab * (0.5 * (rho[:, None] + rho[None, :]) / rho0) ** (1 - gamma)
+            if diffusion == "fourtakas_pair":
+                # the hydrostatic difference rho_b - rho_a at the pair's mean density (kernels/diffusion.py)
+                rh = rho0 * abs(g[-1]) / c0 ** 2 * zab * (0.5 * (rho[:, None] + rho[None, :]) / rho0) ** (1 - gamma)
+            else:
+                B = tait_B(rho0, c0, gamma)
+                rh = rho0 * ((1 + rho0 * abs(g[-1]) * zab / B) ** (1 / gamma) - 1)
             term = -2 * delta * h * c0 * vb * ((rho[None, :] - rho[:, None]) - rh) * rdot / (r2 + eta2)
         drho += np.where(ff, term, 0.0).sum(1)
     xs = None

@@ -12,13 +12,14 @@ that must fail each one (measured: what it broke):
   guard stopped it at 0.38 s, -0.302 in the sheet thrown off the step);
 * ``breaking_dry_beach``: a solitary wave H/h0 0.5 breaking on Synolakis' 1:19.85 beach and running
   up it dry as a thin film, from a piston at the stroke speed that wave needs (0.7 m/s). Broken by a
-  sound speed of 2 sqrt(g h): the guard stops it at 0.82 s, a particle through the paddle;
+  sound speed of 2 sqrt(g h): the guard stops it at 0.8 s, a particle through the paddle;
 * ``bullnose_jet``: a bore 8 m high up the terraces of the Anchorsholme recurve wall, thrown back by
-  its bullnose. Broken by a Courant number of 1 (0.2 by default): |rho/rho0 - 1| 0.179, over 0.08.
+  its bullnose. Broken by a Courant number of 1 (0.2 by default): the density guard stops it at step 810 (with
+  the density diffusion fourtakas_pair: |rho/rho0 - 1| 0.179, over the bound).
 
 The measured values are in each entry's comment (this 2-core machine, one thread, the kernels
-compiled; the bounds about 1.5 times the measured density deviation, the energy excess under 0.01
-against 0.0028 at most). The FE's hard cases are in test_fem_hard_cases.py.
+compiled, the default density diffusion; the bounds about 1.5 times the measured density deviation,
+the energy excess under 0.01 against 0.0028 at most). The FE's hard cases are in test_fem_hard_cases.py.
 """
 from __future__ import annotations
 
@@ -47,20 +48,20 @@ BULLNOSE = ("resolution.dp=0.2", "time.end=3.0", "time.output_interval=0.02", "w
 
 # id: (case file, --set overrides, bounds, (breakage name, its --set overrides))
 HARD = {
-    # measured: 7,122 particles (900 fluid), 742 steps, 31 s; |rho/rho0 - 1| 0.070 at the impact,
-    # energy excess 0.0028, dt down to 0.54 of the first
+    # measured: 7,122 particles (900 fluid), 742 steps, 21 s; |rho/rho0 - 1| 0.070 at the impact,
+    # energy excess 0.0028, dt down to 0.55 of the first
     "box_3d": ("kleefsman_3d.yaml", KLEEFSMAN_NEAR, Bounds(density=0.11, energy=0.01, height=0.55),
                ("no boundary layers to hold the water", ("solver.sph.boundary_layers=1",))),
-    # measured: 1,350 particles (351 fluid), 4,155 steps, 10 s; 0.108, 0.0017, 0.60
+    # measured: 1,350 particles (351 fluid), 4,163 steps, 4 s; 0.104, 0.0017, 0.60
     "corner_2d": ("dambreak_2d.yaml", CORNER, Bounds(density=0.15, energy=0.01, height=0.4),
                   ("no density diffusion, no viscosity",
                    ("solver.sph.density_diffusion=null", "solver.sph.viscosity.artificial=null"))),
-    # measured: 2,115 particles (683 fluid), 6,771 steps, 23 s; 0.028, 0.0000 (the paddle's work
-    # 303 J/m, the fluid's energy never above E0 + W), 0.87
+    # measured: 2,115 particles (683 fluid), 6,764 steps, 13 s; 0.025, 0.0005 (the paddle's work
+    # 304 J/m), 0.87
     "breaking_dry_beach": ("runup_synolakis_2d.yaml", BREAKING, Bounds(density=0.045, energy=0.01, height=D),
                            ("a sound speed of 2 sqrt(g h)", ("solver.sph.coef_sound=2",))),
-    # measured: 2,704 particles (1,361 fluid), 4,627 steps, 18 s; 0.053, 0.0004, 0.74
-    "bullnose_jet": ("recurve_wall_2d.yaml", BULLNOSE, Bounds(density=0.08, energy=0.01, height=8.0),
+    # measured: 2,704 particles (1,361 fluid), 4,623 steps, 14 s; 0.063, 0.0004, 0.62
+    "bullnose_jet": ("recurve_wall_2d.yaml", BULLNOSE, Bounds(density=0.095, energy=0.01, height=8.0),
                      ("Courant number 1", ("solver.sph.cfl=1.0",))),
 }
 
