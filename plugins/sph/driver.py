@@ -7,7 +7,9 @@ measurements from ``measure``, the dataset from ``output``.
 Output times are hit exactly with the symplectic integrator (the step before an
 output is shortened to land on it); with Verlet the first step past an output time is
 sampled. A non-finite position, velocity or density stops the run at once with
-``status=diverged``; so does a time step below ``dt_floor`` x the starting step. The
+``status=diverged``; so does a fluid density outside rho0 (1 +- ``density_guard``) and a time
+step below ``dt_floor`` x the starting step. Where a paddle moves, its work on the fluid is
+accumulated every step (``work_boundaries``, the energy budget's input; kernels/boundary_force.py). The
 full state is checkpointed at wall-clock intervals, on interruption and (the last good
 output's state) on divergence; ``--resume`` continues from it bit for bit.
 """
@@ -203,7 +205,10 @@ class SPHRun:
         if not p.is_file():
             return False
         z = np.load(p)
-        t, step, dt, k, wall, pe, snap_k, self.work, self.power_last = z["clock"]
+        clock = z["clock"]
+        t, step, dt, k, wall, pe, snap_k = clock[:7]
+        # a checkpoint written before the energy budget (7 entries) resumes with the work at 0
+        self.work, self.power_last = (float(clock[7]), float(clock[8])) if clock.size > 7 else (0.0, 0.0)
         extra = {n[7:]: z[n] for n in z.files if n.startswith("extra__")}
         self.state = ParticleState(z["pos"], z["vel"], z["rho"], z["mass"], z["kind"], float(t), int(step),
                                    None if math.isnan(dt) else float(dt), extra)
