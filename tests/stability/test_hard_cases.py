@@ -6,7 +6,7 @@ The cases (dp coarse, times cut so that the hard moment happens inside the run),
 that must fail each one (measured: what it broke):
 
 * ``box_3d``: a 3-D dam break into Kleefsman's sharp-cornered box, the water started 0.4 m from it.
-  Broken by one boundary layer in place of four: 28 particles leave the tank, the mass drops 6 kg;
+  Broken by one boundary layer in place of four: 30 particles leave the tank, the mass drops 6.5 kg;
 * ``corner_2d``: a 2-D dam break into the corner between the floor and a 0.15 m step. Broken by
   neither density diffusion nor viscosity: |rho/rho0 - 1| 0.204, over 0.15 (at dp 0.01 the density
   guard stopped it at 0.38 s, -0.302 in the sheet thrown off the step);
