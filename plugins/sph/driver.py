@@ -120,7 +120,6 @@ class SPHRun:
         self.power = self.evaluator.rates.boundary_power() if self.motion is not None else None
         self.work = 0.0  # J (J m-1 in 2-D), trapezoidal in time over the steps
         self.power_last = 0.0
-        self._force = np.zeros(dim)
         self.series: dict[str, list] = {}
         self.k = 0  # next output index
         self.wall_before = 0.0
@@ -137,12 +136,9 @@ class SPHRun:
         """Accumulate the work of the moving boundaries on the fluid over the last step: the power
         from the reaction of the pair forces (kernels/boundary_force.py) at the new state, with the
         last evaluation's cells (the particles moved by under a dt's travel since)."""
-        ev = self.evaluator
-        cl = ev.cells
-        press = np.empty_like(st.rho)
-        ev.pressure_all(st.rho, press)
+        cl = self.evaluator.cells
         which = np.flatnonzero(st.extra["tag"] == TAG_PADDLE)
-        p = self.power(which, st.pos, st.vel, st.rho, press, st.mass, st.kind, cl.slot, cl.segs, self._force)
+        p = self.power(which, st.pos, st.vel, st.rho, st.mass, st.kind, cl.slot, cl.segs)
         self.work += 0.5 * (p + self.power_last) * dt_prev
         self.power_last = p
 

@@ -12,16 +12,17 @@ unscaled ones: the power is an upper bound of the viscous part).
 
 ``compose_boundary_force(ctx, terms, periodic_axis, period)`` returns the jitted::
 
-    power = boundary_power(which, pos, vel, rho, press, mass, kind, slot, segs, force)
+    power = boundary_power(which, pos, vel, rho, mass, kind, slot, segs)
 
-``which``: the indices of the moving boundary particles; ``force`` (dim,): the total force on
-the fluid from them, written; ``power``: the rate of work on the fluid [W, W m-1 in 2-D].
+``which``: the indices of the moving boundary particles; the pressures are the Tait ones of
+``rho`` (the rate kernel's); ``power``: the rate of work on the fluid [W, W m-1 in 2-D].
 """
 from __future__ import annotations
 
 import numba
 import numpy as np
 
+from .eos import make_tait
 from .gather import make_gather
 from .jit import kernel
 from .terms import Arrays, Own, TermContext, chain, make_pair_record
@@ -32,6 +33,7 @@ def compose_boundary_force(ctx: TermContext, terms, periodic_axis=None, period=N
     force_terms = chain(own_terms, "force", ctx.dim)
     pair_of = make_pair_record(ctx)
     THREE, ZA, DIM = ctx.three, ctx.za, ctx.dim
+    pressure = make_tait(ctx.rho0, ctx.c0, ctx.gamma)[0]
 
     @numba.njit(cache=False, inline="always")
     def fluid_only(o, j, a):
@@ -44,28 +46,23 @@ def compose_boundary_force(ctx: TermContext, terms, periodic_axis=None, period=N
     fold = make_gather(pair, DIM, ctx.h, periodic_axis, period, skip=fluid_only).fold
 
     @kernel()
-    def boundary_power(which, pos, vel, rho, press, mass, kind, slot, segs, force):
+    def boundary_power(which, pos, vel, rho, mass, kind, slot, segs):
         n = pos.shape[0]
         prho2 = np.empty(n)
         vol = np.empty(n)
         for i in range(n):
-            prho2[i] = press[i] / (rho[i] * rho[i])
-            vol[i] = mass[i] / rho[i]
+            r = rho[i]
+            prho2[i] = pressure(r) / (r * r)
+            vol[i] = mass[i] / r
         a = Arrays(pos, vel, rho, mass, kind, prho2, vol, np.empty((1, 1)))
-        for d in range(DIM):
-            force[d] = 0.0
         power = 0.0
         for b in which:
             vy = vel[b, 1] if THREE else 0.0
             o = Own(b, vel[b, 0], vy, vel[b, ZA], rho[b], prho2[b])
             ax, ay, az = fold(o, pos[b, 0], pos[b, 1] if THREE else 0.0, pos[b, ZA], segs, slot[b], pos,
                               (0.0, 0.0, 0.0), a)
-            fx, fy, fz = -mass[b] * ax, -mass[b] * ay, -mass[b] * az
-            force[0] += fx
-            force[ZA] += fz
-            if THREE:
-                force[1] += fy
-            power += fx * vel[b, 0] + fz * vel[b, ZA] + (fy * vy if THREE else 0.0)
+            # the force on the fluid from b is -m_b a_b; its power -m_b a_b . v_b
+            power -= mass[b] * (ax * vel[b, 0] + az * vel[b, ZA] + (ay * vy if THREE else 0.0))
         return power
 
     return boundary_power

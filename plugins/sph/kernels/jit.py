@@ -65,8 +65,14 @@ def digest(fn) -> str:
 
 
 class StableCache(FunctionCache):
+    """numba's cache of ``py_func`` with the index keyed on ``key`` (its fingerprint's digest)."""
+
+    def __init__(self, py_func, key: str):
+        super().__init__(py_func)
+        self._key = key
+
     def _index_key(self, sig, codegen):
-        return (sig, codegen.magic_tuple(), digest(self._py_func))
+        return (sig, codegen.magic_tuple(), self._key)
 
 
 def kernel(**options):
@@ -77,10 +83,11 @@ def kernel(**options):
     factory compiled in two processes could carry the same symbol, and loading both from the cache
     into a third made one call the other's code (a 2-D then a 3-D run in one process crashed)."""
     def decorate(fn):
-        if ENABLED:
-            fn.__qualname__ = f"{fn.__qualname__}_{digest(fn)[:16]}"
+        if not ENABLED:
+            return numba.njit(**options)(fn)
+        key = digest(fn)
+        fn.__qualname__ = f"{fn.__qualname__}_{key[:16]}"
         dispatcher = numba.njit(**options)(fn)
-        if ENABLED:
-            dispatcher._cache = StableCache(fn)
+        dispatcher._cache = StableCache(fn, key)
         return dispatcher
     return decorate

@@ -33,6 +33,8 @@ The terms, one factory each (r_ab = r_a - r_b, v_ab = v_a - v_b, grad = grad_a W
 """
 from __future__ import annotations
 
+import functools
+
 import numba
 import numpy as np
 from numba import prange
@@ -115,7 +117,7 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
     rates = compose_rates(ctx, terms, gvec, xsph_eps=xsph, periodic_axis=periodic_axis, period=period)
     # the reaction of the same terms on moving boundary particles (the work of a paddle): built, and
     # compiled, only when a run with a moving boundary asks for it
-    rates.boundary_power = lambda: compose_boundary_force(ctx, terms, periodic_axis, period)
+    rates.boundary_power = functools.cache(lambda: compose_boundary_force(ctx, terms, periodic_axis, period))
     rates.flags = dict(dim=dim, kernel=kernel_kind, h=float(h), viscosity=alpha is not None and alpha != 0.0,
                        sps=bool(sps), diffusion=diffusion, xsph=xsph is not None and xsph != 0.0,
                        periodic_axis=periodic_axis, visc_bound=float(visc_bound),
