@@ -5,8 +5,7 @@ that a stability test asserts the list is empty and its breakage demonstration a
 
 * the run completed (a guard that stopped it, non-finite or density or dt, is a violation);
 * every diagnostic and requested series finite (the time step is undefined at the first sample);
-* no fluid particle past a wall (``n_through_walls``), none outside the tank unless the case lets a
-  splash leave over the open roof (``outside_ok``);
+* no fluid particle past a wall (``n_through_walls``), none outside the tank;
 * the fluid mass exact (bit for bit: particles are neither made nor lost);
 * max |rho/rho0 - 1| of the fluid under ``bounds.density``;
 * the time step never under ``bounds.dt_floor`` of the first one;
@@ -30,7 +29,6 @@ class Bounds:
     energy: float           # energy excess over E0 + W, as a fraction of M g H [1]
     height: float           # the water's height H for the energy scale [m]
     dt_floor: float = 0.05  # smallest dt / first dt [1]
-    outside_ok: bool = False
     g: float = 9.81
 
 
@@ -52,9 +50,9 @@ def broken(ds, b: Bounds) -> list[str]:
         out.append("non-finite dt")
     if int(ds.n_through_walls.max()) > 0:
         out.append(f"{int(ds.n_through_walls.max())} fluid particles past a wall")
-    if not b.outside_ok and int(ds.n_outside.max()) > 0:
+    if int(ds.n_outside.max()) > 0:
         out.append(f"{int(ds.n_outside.max())} fluid particles outside the tank")
-    if not b.outside_ok and float(ds.mass.max()) != float(ds.mass.min()):
+    if float(ds.mass.max()) != float(ds.mass.min()):
         out.append(f"mass changed by {float(ds.mass.max() - ds.mass.min()):.3g} kg")
     dev = float(ds.density_deviation_max.max())
     if dev > b.density:
