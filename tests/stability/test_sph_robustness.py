@@ -132,10 +132,9 @@ def test_dt_floor_stops_the_run(tmp_path):
 def test_energy_budget_of_a_paddle_balances_its_work(tmp_path):
     # solitary_flat_2d's piston makes a wave: the fluid's kinetic + potential energy rises by the work
     # the paddle does on it (kernels/boundary_force.py), less what is dissipated. Measured at dp 0.04,
-    # 2 s, the flume cut to 3 m, DBC (the case's mDBC compiles twice as long, same budget): W = 455.0
-    # J/m, E - E0 = 465.0 J/m, |E - E0 - W| at most 10.0 J/m = 2.2 % of W (the settling of the initial
-    # lattice, then the wave's elastic compression, which the budget does not hold); the whole flume
-    # with mDBC at dp 0.02, 3 s: 553.3 and 553.8 J/m, at most 0.9 %
+    # 2 s, the flume cut to 3 m, DBC (the case's mDBC compiles twice as long, same budget): W = 466.6
+    # J/m, E - E0 = 471.6 J/m, |E - E0 - W| at most 5.0 J/m = 1.1 % of W (the settling of the initial
+    # lattice, then the wave's elastic compression, which the budget does not hold)
     code, ds = run_cached("solitary_flat_2d.yaml", ("resolution.dp=0.04", "time.end=2.0", "time.output_interval=0.1",
                                                     "domain.tank.max=[3.0, 0.8]", "requests.elevation=[]",
                                                     "solver.sph.boundary=dbc"), str(tmp_path))
