@@ -13,8 +13,9 @@ from pathlib import Path
 from typing import Any
 
 import yaml
-from pydantic import ValidationError
+from pydantic import BaseModel, ValidationError
 
+from .files import read_case_text
 from .schema import CaseSpec
 
 
@@ -69,9 +70,47 @@ def validation_problems(err: ValidationError) -> list[tuple[str, str]]:
     return out
 
 
+MAX_DEPTH = 64  # nesting of mappings and lists; the shipped cases use at most 7
+
+
+class _CaseLoader(yaml.SafeLoader):
+    """Safe YAML that refuses a key given twice in one mapping and nesting past MAX_DEPTH."""
+
+    _depth = 0
+
+    def compose_node(self, parent, index):
+        self._depth += 1
+        if self._depth > MAX_DEPTH:
+            mark = self.peek_event().start_mark
+            raise CaseError([("", f"nesting deeper than {MAX_DEPTH} levels at line {mark.line + 1}")])
+        try:
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
+
+    def construct_mapping(self, node, deep=False):
+        seen: dict = {}
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=True)
+            line = key_node.start_mark.line + 1
+            try:
+                if key in seen:
+                    self.duplicates.append((key, seen[key], line))
+                else:
+                    seen[key] = line
+            except TypeError:  # an unhashable key: the base class reports it
+                pass
+        return super().construct_mapping(node, deep=deep)
+
+
 def parse_yaml(text: str, source: str = "case") -> dict:
+    loader = _CaseLoader(text)
+    loader.duplicates = []
     try:
-        data = yaml.safe_load(text)
+        try:
+            data = loader.get_single_data()
+        finally:
+            loader.dispose()
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "unknown position"
@@ -80,7 +119,31 @@ def parse_yaml(text: str, source: str = "case") -> dict:
         raise CaseError([("", f"{source}: YAML error: {exc}")]) from None
     if not isinstance(data, dict):
         raise CaseError([("", f"{source}: the case must be a mapping of keys, got {type(data).__name__}")])
+    if loader.duplicates:
+        raise CaseError([(str(k), f"given twice in one mapping (lines {a} and {b}); give each key once")
+                         for k, a, b in loader.duplicates])
+    if _too_many_values(data):
+        raise CaseError([("", f"{source}: more than {MAX_VALUES:,} values once YAML aliases are expanded")])
     return data
+
+
+MAX_VALUES = 200_000  # a case with a long bed profile or paddle record holds a few thousand
+
+
+def _too_many_values(data) -> bool:
+    """True when walking ``data`` (aliases expanded, as validation will) visits more than MAX_VALUES."""
+    stack, n = [data], 0
+    while stack:
+        v = stack.pop()
+        n += 1
+        if n > MAX_VALUES:
+            return True
+        if isinstance(v, dict):
+            stack.extend(v.values())
+            stack.extend(v.keys())
+        elif isinstance(v, list):
+            stack.extend(v)
+    return False
 
 
 def apply_set(raw: dict, assignment: str) -> dict:
@@ -125,7 +188,7 @@ def validate_raw(raw: dict, sets: list[str] = ()) -> tuple[CaseSpec, dict]:
         raw = apply_set(raw, s)
         paths.append(s.split("=", 1)[0].strip())
     try:
-        return CaseSpec.model_validate(raw), raw
+        spec = CaseSpec.model_validate(raw)
     except ValidationError as err:
         problems = validation_problems(err)
         for key, msg in problems:  # an unknown key that a --set made: name the --set path
@@ -133,15 +196,40 @@ def validate_raw(raw: dict, sets: list[str] = ()) -> tuple[CaseSpec, dict]:
                 if msg == "unknown key" and (path == key or path.startswith(key + ".")):
                     raise CaseError([(path, "--set: this key path does not exist in the case schema")]) from None
         raise CaseError(problems) from None
+    problems = _booleans_as_numbers(raw, spec, ())
+    if problems:
+        raise CaseError(problems)
+    return spec, raw
+
+
+def _booleans_as_numbers(raw, model, path: tuple) -> list[tuple[str, str]]:
+    """Where YAML gave true/false and validation made a number of it (pydantic reads true as 1)."""
+    if isinstance(raw, bool):
+        if isinstance(model, (int, float)) and not isinstance(model, bool):
+            return [(".".join(map(str, path)), f"expected a number, got the boolean {str(raw).lower()}")]
+        return []
+    out = []
+    if isinstance(raw, dict):
+        for k, v in raw.items():
+            if isinstance(model, BaseModel):
+                sub = getattr(model, str(k), None) if str(k) in type(model).model_fields else None
+            elif isinstance(model, dict):
+                sub = model.get(k)
+            else:
+                continue
+            out += _booleans_as_numbers(v, sub, path + (k,))
+    elif isinstance(raw, list) and isinstance(model, (list, tuple)) and len(raw) == len(model):
+        for i, (v, sub) in enumerate(zip(raw, model)):
+            out += _booleans_as_numbers(v, sub, path + (i,))
+    return out
 
 
 def load_case(path: str | Path, sets: list[str] = ()) -> LoadedCase:
     """Read, override and validate a case file; resolve it into a scene to catch geometry problems."""
     p = Path(path)
-    try:
-        text = p.read_text()
-    except OSError as exc:
-        raise CaseError([("", f"cannot read case file {p}: {exc.strerror}")]) from None
+    text, why = read_case_text(p)
+    if why:
+        raise CaseError([("", why)])
     raw = parse_yaml(text, str(p))
     spec, raw = validate_raw(raw, sets)
     resolved_text = yaml.safe_dump(raw, sort_keys=False) if sets else text

@@ -214,6 +214,10 @@ def read_stl(path) -> np.ndarray:
         verts = [list(map(float, ln.split()[1:4])) for ln in data.decode(errors="replace").splitlines()
                  if ln.strip().startswith("vertex")]
         return np.array(verts, dtype=float).reshape(-1, 3, 3)
+    if len(data) < 84:
+        raise ValueError(f"{len(data)} bytes: too short for a binary STL header")
     n = int(np.frombuffer(data[80:84], dtype="<u4")[0])
+    if len(data) < 84 + n * 50:
+        raise ValueError(f"the header announces {n} facets but the file holds {(len(data) - 84) // 50}")
     rec = np.dtype([("n", "<f4", 3), ("v", "<f4", (3, 3)), ("a", "<u2")])
     return np.frombuffer(data[84:84 + n * 50], dtype=rec)["v"].astype(float)

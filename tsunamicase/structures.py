@@ -12,6 +12,7 @@ from typing import Any, Callable
 
 import numpy as np
 
+from .files import MAX_STL_BYTES, data_file
 from .geometry import Face, points_in_polygon, polyline_normals, quad_face, read_stl, rot2, segment_face
 
 
@@ -214,11 +215,17 @@ def _profile(g, key, dim, tlo, thi, bed_z, _):
 def _stl(g, key, dim, tlo, thi, bed_z, base_dir):
     if dim != 3:
         raise GeometryError(key, "an STL structure needs dimension 3")
-    path = (base_dir / g.path) if not str(g.path).startswith("/") else g.path
+    path, why = data_file(base_dir, g.path, "STL file", MAX_STL_BYTES, "TSUNAMICASE_MAX_STL_BYTES")
+    if why:
+        raise GeometryError(key + ".path", why)
     try:
         tri = read_stl(path) + np.asarray(g.translate, float)
     except OSError as exc:
         raise GeometryError(key + ".path", f"cannot read STL file {path}: {exc.strerror}") from None
+    except ValueError as exc:
+        raise GeometryError(key + ".path", f"{path} is not a valid STL file: {exc}") from None
+    if not np.all(np.isfinite(tri)):
+        raise GeometryError(key + ".path", f"the STL file {path} holds non-finite coordinates")
     if len(tri) == 0:
         raise GeometryError(key + ".path", "the STL file holds no triangles")
     face = Face("all", "mesh", tri)

@@ -187,7 +187,10 @@ def motion_for(wave, g: float = 9.81, base_dir=None, t_end: float | None = None)
         return irregular(w.hm0, w.tp, w.depth, w.duration, w.gamma, w.seed, w.n_components, w.ramp, g, w.start)
     from pathlib import Path
 
-    p = Path(w.path)
-    if base_dir is not None and not p.is_absolute():
-        p = Path(base_dir) / p
+    from .files import data_file
+
+    p, why = data_file(Path(base_dir) if base_dir is not None else Path.cwd(), w.path, "trajectory file",
+                       confine=False)
+    if why:
+        raise ValueError(why)
     return from_file(p, w.start)
