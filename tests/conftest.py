@@ -14,6 +14,9 @@ SHARED = Path(os.environ.get("TSUNAMICASE_SHARED", ROOT.parent / "shared"))
 DATA = SHARED / "data"
 
 os.environ.setdefault("NUMBA_THREADING_LAYER", "workqueue")
+# runs in tests draw no figures (matplotlib's start-up in every small run); tests/cli/test_run_directory.py
+# turns them on to check what a default run writes
+os.environ.setdefault("TSUNAMICASE_FIGURES", "0")
 # under pytest-xdist every worker is a process: the cores are shared out between the workers'
 # numba thread pools (on 2 cores, one thread each), so that -n 2 does not run 4 threads on 2 cores
 if "PYTEST_XDIST_WORKER" in os.environ:

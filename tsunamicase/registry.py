@@ -22,6 +22,10 @@ The manifest's keys (see ``docs/extending.md``):
 * ``response`` ("module:Model"): the model of ``structures[i].response`` (the structural model);
 * ``check`` ("module:function"): ``(scene, effects, options) -> [(key, message)]``, input the
   plugin cannot run, reported before anything is written;
+* ``estimate`` ("module:function"): ``(scene, effects, options) -> dict`` with ``rows`` ([(quantity,
+  value)]), ``wall_s``, ``memory_bytes``, ``snapshot_bytes``, ``problems`` and ``warnings`` ([(key,
+  message)]): what the plugin's run will cost and what it finds doubtful, for ``validate``
+  (:mod:`tsunamicase.estimate`);
 * ``compare`` ("module:function"): ``(run_dir) -> [CompareTable]``, tables the plugin adds to
   ``tsunamicase compare`` from the files it wrote; ``compare_series = false``: its result file
   holds no series of its own (compare does not read it as one);
@@ -66,6 +70,7 @@ class PluginInfo:
     requests: dict[str, dict] = field(default_factory=dict)  # key -> {"type": "module:Type", "effect": ...}
     response: str = ""  # "module:Model" of structures[i].response
     compare: str = ""  # "module:function" -> (run_dir) -> [CompareTable]
+    estimate: str = ""  # "module:function" -> (scene, effects, options) -> dict (tsunamicase.estimate)
     compare_series: bool = True  # False: <name>.nc holds no series of its own for compare
     effects: dict[str, dict] = field(default_factory=dict)  # effects this plugin adds to the vocabulary
 
@@ -94,6 +99,10 @@ class PluginInfo:
         if not self.check:
             return []
         return list(load_target(self.check)(scene, effects, options))
+
+    def estimate_run(self, scene, effects, options: dict) -> dict:
+        """The manifest's cost estimate (imports only the module it names); {} when it has none."""
+        return dict(load_target(self.estimate)(scene, effects, options)) if self.estimate else {}
 
     def options_model(self):
         """The pydantic model of ``solver.<name>``, or None."""
@@ -128,7 +137,8 @@ def _info(data: dict, target: str) -> PluginInfo:
         install_hint=req.get("install_hint", ""), check=str(data.get("check", "")),
         options=str(data.get("options", "")), effects_from=str(data.get("effects_from", "")),
         requests={k: dict(v) for k, v in data.get("requests", {}).items()}, response=str(data.get("response", "")),
-        compare=str(data.get("compare", "")), compare_series=bool(data.get("compare_series", True)),
+        compare=str(data.get("compare", "")), estimate=str(data.get("estimate", "")),
+        compare_series=bool(data.get("compare_series", True)),
         effects={k: dict(v) for k, v in data.get("effects", {}).items()})
 
 

@@ -11,6 +11,8 @@ written).
 from __future__ import annotations
 
 import logging
+import os
+import shutil
 import signal
 import sys
 import time
@@ -23,12 +25,16 @@ import xarray as xr
 from rich.console import Console
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
-from . import __version__
+from . import __version__, figures
 from .caseio import CaseError, LoadedCase
+from .estimate import Estimate, plan_estimate
+from .plausibility import check_plausible
 from .plan import Plan, make_plan
 from .plugin_api import STATUS_COMPLETED, STATUS_INTERRUPTED, STATUSES, PluginError, RunContext
 from .registry import discover
+from .metadata import run_metadata
 from .results import RunDir, read_dataset, write_dataset
+from .summary import summarize
 from .scene import Scene, resolve
 
 
@@ -38,18 +44,21 @@ class RunOutcome:
     plan: Plan
     statuses: dict[str, str] = field(default_factory=dict)
     messages: dict[str, str] = field(default_factory=dict)
+    summary: list[str] = field(default_factory=list)
 
     @property
     def exit_code(self) -> int:
         return 0 if self.statuses and all(s == STATUS_COMPLETED for s in self.statuses.values()) else 1
 
 
-def _logger(path: Path, quiet: bool) -> logging.Logger:
+def _logger(path: Path, quiet: bool, append: bool) -> logging.Logger:
     log = logging.getLogger(f"tsunamicase.run.{path}")
+    for h in log.handlers:
+        h.close()
     log.handlers.clear()
     log.setLevel(logging.INFO)
     log.propagate = False
-    fh = logging.FileHandler(path, mode="a")
+    fh = logging.FileHandler(path, mode="a" if append else "w")
     fh.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(message)s"))
     log.addHandler(fh)
     if not quiet:
@@ -62,6 +71,10 @@ def _logger(path: Path, quiet: bool) -> logging.Logger:
 @contextmanager
 def _signals(ctx_holder: list):
     def handler(signum, frame):
+        if any(c.stop_requested() for c in ctx_holder):
+            raise KeyboardInterrupt  # a second Ctrl-C: stop now, without the last checkpoint
+        os.write(2, b"\nstopping at the next step: keeping the results and a checkpoint (--resume continues; "
+                 b"Ctrl-C again to abort at once)\n")
         for ctx in ctx_holder:
             ctx.request_stop()
 
@@ -88,28 +101,73 @@ def prepare(loaded: LoadedCase, only: str | None = None) -> tuple[Scene, Plan]:
                                                       opts.model_dump() if opts is not None else {})
     if problems:
         raise CaseError(problems)
+    if not plan.steps:
+        raise CaseError([("requests", "nothing to compute: the case asks for no fluid measurement, no structure "
+                          "response and no design-code load, so the plan has no step; add a request or a "
+                          "structure with a response")])
     return scene, plan
 
 
+def check_run(loaded: LoadedCase, only: str | None = None) -> tuple[Scene, Plan, Estimate]:
+    """:func:`prepare`, then what the run will cost; raises CaseError for what cannot run
+    (tsunamicase.estimate), so that ``validate`` and ``run`` refuse the same cases."""
+    scene, plan = prepare(loaded, only)
+    est = plan_estimate(scene, plan, loaded, discover())
+    est.warnings = check_plausible(loaded.spec, scene) + est.warnings
+    if est.problems:
+        raise CaseError(est.problems)
+    return scene, plan, est
+
+
 PROGRESS_LOG_S = 60.0  # wall seconds between progress lines in the run's log
+#: what a run writes into its folder; a folder holding any of them is an earlier run's
+RUN_OUTPUTS = ("case.yaml", "plan.json", "log.txt", "*.nc", "checkpoint", "snapshots", "figures", "report.md",
+               "report.html")
+
+
+def _earlier_outputs(root: Path) -> list[Path]:
+    return sorted({p for pat in RUN_OUTPUTS for p in root.glob(pat)}) if root.is_dir() else []
+
+
+def _clear(paths: list[Path]) -> None:
+    for p in paths:
+        if p.is_dir() and not p.is_symlink():
+            shutil.rmtree(p)
+        else:
+            p.unlink()
 
 
 def run_case(loaded: LoadedCase, out: Path | None = None, *, only: str | None = None, threads: int | None = None,
-             resume: bool = False, quiet: bool = False, progress: bool = True) -> RunOutcome:
-    scene, plan = prepare(loaded, only)
+             resume: bool = False, overwrite: bool = False, quiet: bool = False,
+             progress: bool = True) -> RunOutcome:
+    """Run the plan into ``out`` (default runs/<name>/). A folder holding an earlier run's files
+    (RUN_OUTPUTS) is refused unless ``resume`` (continue it) or ``overwrite`` (remove those files
+    first; nothing else in the folder is touched)."""
+    scene, plan, _ = check_run(loaded, only)
     rd = RunDir(Path(out) if out is not None else Path("runs") / loaded.spec.name)
+    earlier = _earlier_outputs(rd.root)
     if resume:
         if not rd.case_yaml.is_file():
             raise CaseError([("--resume", f"no earlier run in {rd.root} to resume")])
         if rd.case_yaml.read_text() != loaded.text:
             raise CaseError([("--resume", f"the case differs from the one run in {rd.root}; resume needs the "
                               "same case (and --set values)")])
+    elif earlier and not overwrite:
+        raise CaseError([("--out", f"{rd.root} holds an earlier run ({', '.join(p.name for p in earlier[:4])}"
+                          f"{', ...' if len(earlier) > 4 else ''}): pass --resume to continue it or --overwrite to "
+                          "replace it")])
+    elif earlier:
+        _clear(earlier)
     rd.root.mkdir(parents=True, exist_ok=True)
     rd.write_text(rd.case_yaml, loaded.text)
     rd.write_json(rd.plan_json, plan.to_dict())
-    log = _logger(rd.log, quiet)
+    log = _logger(rd.log, quiet, append=resume)
     log.info("tsunamicase %s: case %s (sha256 %s), %s", __version__, loaded.spec.name, loaded.sha256[:12],
              "resuming" if resume else "starting")
+    meta = run_metadata()
+    log.info("run on %s, %s, Python %s; command: %s%s", meta["run_host"], meta["run_platform"],
+             meta["version_python"], meta["run_command"],
+             f"; tsunamicase commit {meta['run_git_commit']}" if meta["run_git_commit"] else "")
     for key, msg in scene.warnings:
         log.warning("%s: %s", key, msg)
     for n in plan.notes:
@@ -139,13 +197,21 @@ def run_case(loaded: LoadedCase, out: Path | None = None, *, only: str | None = 
                     log.info("%s: %.1f %% %s", _p, 100.0 * done / total if total else 0.0, text)
 
             def flush(ds, _p=step.plugin):
-                write_dataset(_finish_attrs(ds, _p, registry, loaded, scene, None), rd.result(_p))
+                write_dataset(_finish_attrs(ds, _p, registry, loaded, scene, None, meta), rd.result(_p))
 
             opts = getattr(loaded.spec.solver, step.plugin, None)
             ctx = RunContext(out_dir=rd.root, options=opts.model_dump() if opts is not None else {},
                              threads=threads, resume=resume, log=log, progress=prog, flush=flush,
                              plugin_name=step.plugin)
             holder.append(ctx)
+            if resume and rd.result(step.plugin).is_file():  # a step the earlier run finished is kept
+                done = read_dataset(rd.result(step.plugin))
+                if done.attrs.get("status") == STATUS_COMPLETED:
+                    log.info("step %s: completed in the earlier run, kept (%s)", step.plugin, rd.result(step.plugin))
+                    datasets[step.plugin] = done
+                    outcome.statuses[step.plugin] = STATUS_COMPLETED
+                    bar.update(task, completed=1.0)
+                    continue
             inputs = {p: datasets[p] for p in step.inputs if p in datasets}
             for p in step.inputs:
                 if p not in inputs and rd.result(p).is_file():
@@ -166,7 +232,7 @@ def run_case(loaded: LoadedCase, out: Path | None = None, *, only: str | None = 
                 outcome.messages[step.plugin] = f"{type(exc).__name__}: {exc} (traceback in {rd.log})"
                 break
             wall = time.perf_counter() - t0
-            ds = _finish_attrs(ds, step.plugin, registry, loaded, scene, wall)
+            ds = _finish_attrs(ds, step.plugin, registry, loaded, scene, wall, meta)
             write_dataset(ds, rd.result(step.plugin))
             datasets[step.plugin] = ds
             status = ds.attrs["status"]
@@ -174,16 +240,34 @@ def run_case(loaded: LoadedCase, out: Path | None = None, *, only: str | None = 
             msg = ds.attrs.get("message", "")
             outcome.messages[step.plugin] = msg
             bar.update(task, completed=1.0 if status == STATUS_COMPLETED else None)
-            log.info("%s %s in %.1f s -> %s%s", step.plugin, status, wall, rd.result(step.plugin),
-                     f": {msg}" if msg else "")
+            if figures.enabled():
+                try:
+                    drawn = figures.plot_result(ds, step.plugin, rd.figures)
+                    log.info("%s: %d figures in %s", step.plugin, len(drawn), rd.figures)
+                except Exception as exc:  # a figure is not worth the run: say so and go on
+                    log.warning("%s: figures not drawn: %s: %s", step.plugin, type(exc).__name__, exc)
+            loop = ds.attrs.get("wall_time_s", wall)
+            log.info("%s %s in %.1f s (set-up and compiling included; time loop %.1f s) -> %s%s", step.plugin,
+                     status, wall, loop, rd.result(step.plugin), f": {msg}" if msg else "")
             if status != STATUS_COMPLETED:
                 break
     if any(c.stop_requested() for c in holder) and not any(s == STATUS_INTERRUPTED for s in outcome.statuses.values()):
         outcome.statuses.setdefault("run", STATUS_INTERRUPTED)
+    outcome.summary = summarize(datasets, outcome.statuses)
+    for line in outcome.summary:
+        _file_only(log, line)
     return outcome
 
 
-def _finish_attrs(ds: xr.Dataset, plugin: str, registry, loaded: LoadedCase, scene: Scene, wall) -> xr.Dataset:
+def _file_only(log: logging.Logger, line: str) -> None:
+    """Write ``line`` to the log file only (the CLI prints the summary itself)."""
+    for h in log.handlers:
+        if isinstance(h, logging.FileHandler):
+            h.emit(log.makeRecord(log.name, logging.INFO, __file__, 0, "%s", (line,), None))
+
+
+def _finish_attrs(ds: xr.Dataset, plugin: str, registry, loaded: LoadedCase, scene: Scene, wall,
+                  meta: dict) -> xr.Dataset:
     ds = ds.copy()
     info = registry.get(plugin)
     a = ds.attrs
@@ -198,5 +282,8 @@ def _finish_attrs(ds: xr.Dataset, plugin: str, registry, loaded: LoadedCase, sce
         raise PluginError(f"plugin {plugin} returned unknown status {a['status']!r}")
     if wall is not None:
         a.setdefault("wall_time_s", float(wall))
+        a["wall_time_total_s"] = float(wall)  # the step as the user waited for it: set-up and compiling too
+    a.update(meta)
     a["case_yaml"] = loaded.text
+    a["case_dir"] = str(loaded.base_dir.resolve())  # where the case's relative paths (references) point
     return ds

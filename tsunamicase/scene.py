@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .caseio import CaseError, LoadedCase
+from .files import data_file
 from .sections import plugin_requests
 from .structures import GeometryError, SceneStructure, build_structure, tank_structure
 from .waves_check import check_wave
@@ -124,6 +125,7 @@ class Scene:
 
 
 MAX_CELLS_PER_AXIS = 1e6
+MAX_PANEL_PROBES = 1e6  # probes on one face; the shipped cases' largest face holds ~2,000
 
 
 def _vec(v, dim, key, what="a position"):
@@ -295,7 +297,20 @@ class _ProbeSet:
             self.r.problems.append((key + ".face", f"structure '{struct}' has no face '{face}' (faces: "
                                     f"{sorted(ss.faces)})"))
             return
-        smp = ss.faces[face].sample(spacing or self.r.dp)
+        dp = self.r.dp
+        with np.errstate(over="ignore", invalid="ignore"):
+            n_probes = ss.faces[face].area / (spacing or dp) ** (self.r.dim - 1)
+        if spacing is not None and spacing < 0.25 * dp:
+            self.r.problems.append((key + ".spacing", f"panel spacing {spacing:g} m is under dp/4 ({0.25 * dp:g} m): "
+                                    f"the solver resolves nothing finer than dp, and the panel would hold "
+                                    f"{n_probes:.3g} probes"))
+            return
+        if not n_probes <= MAX_PANEL_PROBES:
+            self.r.problems.append((key, f"face '{label}' would hold {n_probes:.3g} panel probes at a spacing of "
+                                    f"{spacing or dp:g} m, more than {MAX_PANEL_PROBES:.0e}: check the structure's "
+                                    "size and the spacing"))
+            return
+        smp = ss.faces[face].sample(spacing or dp)
         idx = []
         for k in range(len(smp.points)):
             idx.append(len(self.probes.names))
@@ -440,6 +455,12 @@ def _resolve(case, problems, warns) -> Scene:
         front_axis = {"x": 0, "y": 1}[s.requests.front.axis]
         if front_axis == 1 and dim == 2:
             problems.append(("requests.front.axis", "axis y needs dimension 3"))
+    for i, ref in enumerate(s.references):  # a record compare will read: it must be there
+        _, why = data_file(case.base_dir, ref.file, "reference file", confine=False)
+        if why:
+            problems.append((f"references.{i}.file", why))
+    if s.wave is not None and not (blocks or still):
+        problems.append(("wave", "a wave maker needs water in front of it (water: still water over the bed)"))
     if (s.requests.pressure or s.requests.elevation or s.requests.velocity or s.requests.front
             or s.requests.force or s.requests.crosscheck) and not (blocks or still or s.wave):
         problems.append(("water", "the case requests fluid measurements but has no water"))

@@ -241,6 +241,32 @@ class Requests(Strict):
 
 
 
+class ReferenceRecord(Strict):
+    """A measured or published record that ``compare`` and ``report`` set beside the run."""
+
+    file: str = Field(..., description="CSV: a time column, then one column per series (header names), relative "
+                      "to the case file")
+    kind: Literal["pressure", "force", "elevation", "front_position"] = Field(
+        "pressure", description="what the columns are: pressure at probes, face forces, gauge elevations or the "
+        "surge-front position")
+    series: str | None = Field(None, description="the probe, surface or gauge the file's single data column is "
+                               "compared with (default: the column names; the front needs none)")
+    time_scale: PositiveFloat = Field(1.0, description="seconds per unit of the file's time column (e.g. "
+                                      "sqrt(a/2g) for Martin & Moyce's T) [s]")
+    value_scale: float = Field(1.0, description="units of the series per unit of the file's values (e.g. the "
+                               "column width a for Z = x/a) [SI unit of the kind]")
+    time_offset: float = Field(0.0, description="added to the scaled time, to line the record up with the run's "
+                               "t = 0 [s]")
+    label: str | None = Field(None, description="name shown in tables and figures (default: the file name)")
+
+    @field_validator("value_scale")
+    @classmethod
+    def _nonzero(cls, v):
+        if v == 0:
+            raise ValueError("must not be 0")
+        return v
+
+
 class CaseSpec(Strict):
     schema_version: Literal[1] = Field(..., description="case-file schema version")
     name: str = Field(..., pattern=r"^[A-Za-z0-9_.\-]+$", description="case name (run directory name)")
@@ -258,6 +284,8 @@ class CaseSpec(Strict):
                                "own a request: requests.design_codes)")
     solver: sections.SolverOptions = Field(default_factory=lambda: sections.validate_solver({}),
                                            description="options per plugin (solver.<plugin>) and the fluid plugin")
+    references: list[ReferenceRecord] = Field(default_factory=list, description="experiments or published "
+                                              "records that compare and report set beside the run")
 
     @field_validator("requests", mode="before")
     @classmethod

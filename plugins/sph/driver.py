@@ -10,8 +10,9 @@ sampled. A non-finite position, velocity or density stops the run at once with
 ``status=diverged``; so does a fluid density outside rho0 (1 +- ``density_guard``) and a time
 step below ``dt_floor`` x the starting step. Where a paddle moves, its work on the fluid is
 accumulated every step (``work_boundaries``, the energy budget's input; kernels/boundary_force.py). The
-full state is checkpointed at wall-clock intervals, on interruption and (the last good
-output's state) on divergence; ``--resume`` continues from it bit for bit.
+full state is checkpointed 30 s of wall time after the start, then at wall-clock intervals, on
+interruption (checked every step) and (the last good output's state) on divergence; ``--resume``
+continues from it bit for bit.
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ import numba
 import numpy as np
 
 from tsunamicase.plugin_api import STATUS_COMPLETED, STATUS_DIVERGED, STATUS_INTERRUPTED
+from tsunamicase.vtk_series import write_pvd
 
 from .boundaries import make_boundary
 from .generation import TAG_PADDLE, boundary_layers, generate
@@ -35,6 +37,7 @@ from .options import SPHOptions
 from .output import build_dataset, write_vtk
 
 CHECKPOINT = "sph_state.npz"
+FIRST_CHECKPOINT_S = 30.0  # wall seconds to the first checkpoint; then time.checkpoint_wall_interval
 
 
 NONFINITE, DENSITY = 1, 2  # what check_state found
@@ -158,7 +161,8 @@ class SPHRun:
         if self.scene.snapshot_interval and "output.snapshots" in self.effects:
             if self.times[self.k] + 1e-12 >= self.snap_k * self.scene.snapshot_interval:
                 write_vtk(self.ctx.snapshot_dir / f"sph_{self.snap_k:05d}.vtk", st.pos,
-                          {"velocity": st.vel, "density": st.rho, "pressure": press, "kind": st.kind})
+                          {"velocity": st.vel, "density": st.rho, "pressure": press, "kind": st.kind},
+                          t=float(self.times[self.k]))
                 self.snap_k += 1
         self.k += 1
 
@@ -218,13 +222,18 @@ class SPHRun:
         ctx, scene = self.ctx, self.scene
         log = ctx.log
         resumed = ctx.resume and self.load_checkpoint()
+        if ctx.resume and not resumed:
+            log.warning("sph: --resume, but no checkpoint in %s (the earlier run stopped before its first one): "
+                        "starting from t = 0", ctx.checkpoint_dir)
         log.info("sph: %d particles (%d fluid, %d boundary, %d layers), dp = %g m, h = %.4g m, c0 = %.4g m/s%s",
                  self.state.n, self.info["n_fluid"], self.info["n_boundary"], self.info["layers"], scene.dp, self.h,
                  self.c0, f", resumed at t = {self.state.t:.6g} s" if resumed else "")
         if not resumed:
             self._sample()
         t0 = time.perf_counter()
-        last_ckpt = t0
+        next_ckpt = t0 + min(FIRST_CHECKPOINT_S, scene.checkpoint_wall_interval)
+        ctx.progress(self.state.t, scene.t_end, "compiling kernels (first run only: they are cached on disk)")
+        log.info("sph: first step (compiles the kernels unless they are in the disk cache)")
         good = self._last_good()
         dt_start = None
         first_step_s = None
@@ -245,6 +254,8 @@ class SPHRun:
             self.integrator.step(st)
             if first_step_s is None:
                 first_step_s = time.perf_counter() - t0  # includes the kernels' JIT compilation
+                log.info("sph: first step took %.1f s", first_step_s)
+                ctx.progress(st.t, scene.t_end, f"t = {st.t:.4g} s")
             bad, what = check_state(st.pos, st.vel, st.rho, st.kind, self.rho_lo, self.rho_hi)
             if bad >= 0:
                 status = STATUS_DIVERGED
@@ -266,14 +277,14 @@ class SPHRun:
                 good = self._last_good()
                 ctx.progress(st.t, scene.t_end, f"t = {st.t:.4g} s")
                 now = time.perf_counter()
-                if ctx.stop_requested():
-                    status, message = STATUS_INTERRUPTED, f"interrupted at t = {st.t:.6g} s"
-                    break
-                if now - last_ckpt > scene.checkpoint_wall_interval:
+                if now >= next_ckpt:
                     wall = self.wall_before + now - t0
                     self.save_checkpoint(st, self.k, self.series, wall)
                     ctx.flush(self.dataset("interrupted", "partial results (run in progress)", wall))
-                    last_ckpt = now
+                    next_ckpt = now + scene.checkpoint_wall_interval
+            if ctx.stop_requested():  # every step: Ctrl-C stops within one step, between outputs too
+                status, message = STATUS_INTERRUPTED, f"interrupted at t = {st.t:.6g} s"
+                break
         wall = self.wall_before + time.perf_counter() - t0
         self.first_step_s = first_step_s or 0.0
         if status == STATUS_DIVERGED:
@@ -283,6 +294,8 @@ class SPHRun:
             self.series = gseries
         elif status == STATUS_INTERRUPTED:
             self.save_checkpoint(self.state, self.k, self.series, wall)
+        if self.snap_k:
+            write_pvd(ctx.snapshot_dir, "sph")  # ParaView's series of the snapshots, with their physical times
         return self.dataset(status, message, wall)
 
     def _last_good(self):

@@ -8,6 +8,7 @@ import numpy as np
 import xarray as xr
 
 from tsunamicase.results import variable
+from tsunamicase.vtk_series import title
 
 
 def build_dataset(scene, series: dict[str, list], attrs: dict) -> xr.Dataset:
@@ -51,8 +52,9 @@ def build_dataset(scene, series: dict[str, list], attrs: dict) -> xr.Dataset:
     return xr.Dataset(data_vars, coords=coords, attrs=attrs)
 
 
-def write_vtk(path: Path, pos: np.ndarray, fields: dict[str, np.ndarray]) -> None:
-    """Legacy binary VTK polydata of particles (ParaView reads it); 2-D (x, z) written as (x, 0, z)."""
+def write_vtk(path: Path, pos: np.ndarray, fields: dict[str, np.ndarray], t: float = 0.0) -> None:
+    """Legacy binary VTK polydata of particles (ParaView reads it); 2-D (x, z) written as (x, 0, z).
+    The time ``t`` [s] goes in the title line, where the .pvd collection reads it (tsunamicase.vtk_series)."""
     n, dim = pos.shape
     p3 = np.zeros((n, 3))
     if dim == 2:
@@ -61,7 +63,8 @@ def write_vtk(path: Path, pos: np.ndarray, fields: dict[str, np.ndarray]) -> Non
         p3[:] = pos
     path.parent.mkdir(parents=True, exist_ok=True)
     with open(path, "wb") as f:
-        f.write(b"# vtk DataFile Version 3.0\ntsunamicase sph particles\nBINARY\nDATASET POLYDATA\n")
+        f.write(f"# vtk DataFile Version 3.0\n{title('sph particles', float(t))}\nBINARY\nDATASET POLYDATA\n"
+                .encode())
         f.write(f"POINTS {n} double\n".encode())
         f.write(p3.astype(">f8").tobytes())
         f.write(f"\nVERTICES {n} {2 * n}\n".encode())

@@ -33,10 +33,20 @@ def test_help_everywhere():
         assert "Usage" in res.output
 
 
-def test_validate_ok_and_every_case(cases_dir):
+UPSTREAM = {"timber_house.yaml": "cube_bore_3d", "timber_wall.yaml": "linton_wall_2d"}  # load from a run
+
+
+def test_validate_ok_and_every_case(cases_dir, tmp_path):
     for f in sorted(cases_dir.glob("*.yaml")):
         res = runner.invoke(app, ["validate", str(f)])
+        if f.name in UPSTREAM and not (cases_dir.parent / "runs" / UPSTREAM[f.name] / "sph.nc").is_file():
+            # the load file is the upstream case's result: refused until that case has run
+            assert res.exit_code == 2, (f, res.output)
+            assert "structures.0.response.load.path" in res.output and UPSTREAM[f.name] in res.output
+            res = runner.invoke(app, ["validate", str(f), "--set",
+                                      f"structures.0.response.load.path={cases_dir / 'dambreak_2d.yaml'}"])
         assert res.exit_code == 0, (f, res.output)
+        assert "estimate" in res.output, res.output
 
 
 def test_validate_bad_key_exit_2(tmp_path, cases_dir):

@@ -10,25 +10,29 @@ import typer
 
 from ..caseio import CaseError
 from ..plan import PlanError, explain
-from .common import fail, handle, load_or_exit, print_warnings
+from .common import handle, load_or_exit, print_warnings
 
 CaseArg = typer.Argument(..., help="case YAML file", exists=False)
 SetOpt = typer.Option(None, "--set", help="override a case key: key.path=value (YAML value); repeatable")
 
 
 def validate(case: Path = CaseArg, set_: Optional[list[str]] = SetOpt) -> None:
-    """Check a case file: exit 0, or exit 2 listing every problem as key.path: message."""
-    from ..scene import resolve
+    """Check a case: its keys, its scene, its plan and what the run will cost. Exit 0, or exit 2
+    listing every problem as key.path: message."""
+    from ..runner import check_run
 
     loaded = load_or_exit(case, set_)
     try:
-        scene = resolve(loaded)
-    except CaseError as exc:
-        fail(exc.problems)
-    print_warnings(scene.warnings)
-    for note in scene.notes:
+        scene, p, est = check_run(loaded)
+    except (CaseError, PlanError) as exc:
+        handle(exc)
+    print_warnings(scene.warnings + est.warnings)
+    for note in scene.notes + est.notes:
         typer.echo(f"note: {note}")
-    typer.echo(f"{case}: valid ({loaded.spec.dimension}-D, dp = {loaded.spec.resolution.dp} m)")
+    typer.echo(f"{case}: valid ({loaded.spec.dimension}-D, dp = {loaded.spec.resolution.dp} m; steps: "
+               f"{', '.join(s.plugin for s in p.steps)})")
+    typer.echo("estimate (from the scene's geometry and this project's measured throughput):")
+    typer.echo(est.table())
 
 
 def plan(case: Path = CaseArg, json_: bool = typer.Option(False, "--json", help="print the plan as JSON"),
@@ -51,16 +55,22 @@ def run(case: Path = CaseArg,
         set_: Optional[list[str]] = SetOpt,
         only: Optional[str] = typer.Option(None, "--only", help="run only this plugin (e.g. openfoam)"),
         threads: Optional[int] = typer.Option(None, "--threads", min=1, help="worker threads"),
-        resume: bool = typer.Option(False, "--resume", help="continue from the run directory's checkpoint"),
-        quiet: bool = typer.Option(False, "--quiet", "-q", help="no progress bar, log to file only")) -> None:
+        resume: bool = typer.Option(False, "--resume", help="continue the earlier run in the run directory from "
+                                    "its checkpoint"),
+        overwrite: bool = typer.Option(False, "--overwrite", help="replace an earlier run's files in the run "
+                                       "directory"),
+        quiet: bool = typer.Option(False, "--quiet", "-q", help="no progress bar; log to file only")) -> None:
     """Run the case's plan and write the run directory; exit 0 ok, 1 run failed, 2 bad input."""
     from ..runner import run_case
 
     loaded = load_or_exit(case, set_)
+    if resume and overwrite:
+        handle(CaseError([("--overwrite", "give --resume or --overwrite, not both")]))
     try:
-        outcome = run_case(loaded, out, only=only, threads=threads, resume=resume, quiet=quiet)
+        outcome = run_case(loaded, out, only=only, threads=threads, resume=resume, overwrite=overwrite, quiet=quiet)
     except (CaseError, PlanError) as exc:
         handle(exc)
+    typer.echo("\n".join(outcome.summary))
     for plugin, status in outcome.statuses.items():
         msg = outcome.messages.get(plugin, "")
         typer.echo(f"{plugin}: {status}{': ' + msg if msg else ''}", err=status != "completed")
