@@ -16,3 +16,9 @@ requests:
 solver:
   sph: {kernel: wendland, integrator: symplectic, cfl: 0.2, coef_sound: 10, coef_h: 1.0,
         viscosity: {artificial: 0.01}, density_diffusion: 0.1}
+# the surge front beside the experiments: `tsunamicase compare runs/dambreak_2d` (data/references/)
+references:
+  - {file: ../data/references/martin_moyce_1952_n2_a2.25in.csv, kind: front_position, label: Martin & Moyce 1952,
+     time_scale: 0.100964, value_scale: 0.2}
+  - {file: ../data/references/koshizuka_oka_1996_exp.csv, kind: front_position, label: Koshizuka & Oka 1996,
+     time_scale: 0.100964, value_scale: 0.2}

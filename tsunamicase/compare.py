@@ -39,7 +39,8 @@ from pathlib import Path
 
 import numpy as np
 
-KINDS = {"pressure": "probe", "force": "surface", "elevation": "gauge"}
+KINDS = {"pressure": "probe", "force": "surface", "elevation": "gauge", "front_position": None}
+FRONT = "front"  # the name of the one surge-front series of a run
 DEFAULT_CUTOFF_HZ = 20.0
 DEFAULT_THRESHOLD = 0.1
 DEFAULT_IMPULSE_WINDOW_S = 0.5
@@ -219,10 +220,13 @@ def run_datasets(run_dir: Path, plugins=None) -> dict[str, "object"]:
 def dataset_series(ds, run: str) -> list[Series]:
     out = []
     for kind, dim in KINDS.items():
-        if kind not in ds.data_vars or dim not in ds[kind].dims:
+        if kind not in ds.data_vars or (dim is not None and dim not in ds[kind].dims):
             continue
         t = ds["time"].values.astype(float)
         units = ds[kind].attrs.get("units", "")
+        if dim is None:
+            out.append(Series(run, kind, FRONT, t, ds[kind].values.astype(float), units))
+            continue
         for name in ds[dim].values:
             v = ds[kind].sel({dim: name}).values.astype(float)
             out.append(Series(run, kind, str(name), t, v, units))
@@ -230,14 +234,20 @@ def dataset_series(ds, run: str) -> list[Series]:
 
 
 def read_reference(path: Path, *, scale_time: float = 1.0, scale_value: float = 1.0, ref_probe: str | None = None,
-                   kind: str = "pressure", label: str | None = None, units: str = "") -> list[Series]:
-    """Series from a CSV: first column time, then one column per probe (header names)."""
+                   kind: str = "pressure", label: str | None = None, units: str = "",
+                   time_offset: float = 0.0) -> list[Series]:
+    """Series from a CSV: first column time, then one column per probe (header names); time is
+    ``column * scale_time + time_offset``. A surge-front record's single column is the front."""
     with open(path, newline="") as fh:
         rows = [r for r in csv.reader(fh) if r and not r[0].lstrip().startswith("#")]
     header, body = rows[0], rows[1:]
     data = np.array([[float(x) for x in r[:len(header)]] for r in body if len(r) >= len(header)])
-    t = data[:, 0] * scale_time
+    if data.ndim != 2 or data.shape[0] == 0:
+        raise ValueError("no rows of numbers")
+    t = data[:, 0] * scale_time + time_offset
     cols = header[1:]
+    if kind == "front_position" and ref_probe is None and len(cols) == 1:
+        ref_probe = FRONT
     if ref_probe is not None and len(cols) != 1:
         raise ValueError(f"--ref-probe needs a reference with one data column, {path} has {cols}")
     label = label or f"reference:{Path(path).name}"
@@ -246,6 +256,34 @@ def read_reference(path: Path, *, scale_time: float = 1.0, scale_value: float = 
         name = ref_probe if ref_probe is not None else c.strip()
         out.append(Series(label, kind, name, t, data[:, j] * scale_value, units))
     return out
+
+
+def case_references(run_dir: Path) -> list[Series]:
+    """The series of the records the case names (``references:``), read relative to the case file's
+    folder as the run recorded it (the results' ``case_dir``)."""
+    import yaml
+
+    from .results import read_dataset
+
+    results = sorted(Path(run_dir).glob("*.nc"))
+    if not results:
+        return []
+    attrs = read_dataset(results[0]).attrs
+    raw = yaml.safe_load(attrs.get("case_yaml", "")) or {}
+    base = Path(attrs.get("case_dir", run_dir))
+    out = []
+    for ref in raw.get("references", []) or []:
+        p = Path(ref["file"])
+        out += read_reference(p if p.is_absolute() else base / p, scale_time=ref.get("time_scale", 1.0),
+                              scale_value=ref.get("value_scale", 1.0), ref_probe=ref.get("series"),
+                              kind=ref.get("kind", "pressure"), label=ref.get("label"),
+                              time_offset=ref.get("time_offset", 0.0))
+    return out
+
+
+def unmatched(reference: list[Series], cmp: "Comparison") -> list[Series]:
+    """The reference series that found no run series of the same kind and name."""
+    return [s for s in reference if not any(len(ss) > 1 and any(x is s for x in ss) for ss in cmp.series.values())]
 
 
 def dataset_table(ds, title: str):

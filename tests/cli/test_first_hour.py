@@ -206,7 +206,7 @@ def test_stl_that_is_not_an_stl_or_too_large_exits_2(tmp_path, monkeypatch):
 def test_version_and_short_help():
     res = invoke("--version")
     assert res.exit_code == 0 and res.output.startswith("tsunamicase ")
-    for args in ([], ["validate"], ["run"], ["compare"], ["bench"]):
+    for args in ([], ["validate"], ["run"], ["compare"], ["bench"], ["report"]):
         res = invoke(*args, "-h")
         assert res.exit_code == 0 and "Usage" in res.output, (args, res.output)
 

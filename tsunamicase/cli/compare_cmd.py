@@ -18,7 +18,8 @@ def compare(
                                       "(Buchner: rho g H = 5886 Pa)"),
     ref_probe: Optional[str] = typer.Option(None, "--ref-probe", help="probe the reference's single data "
                                             "column is compared with (default: match column names)"),
-    ref_kind: str = typer.Option("pressure", "--ref-kind", help="pressure, force or elevation"),
+    ref_kind: str = typer.Option("pressure", "--ref-kind", help="pressure, force, elevation or front_position"),
+    time_offset: float = typer.Option(0.0, "--time-offset", help="added to the reference's scaled time [s]"),
     probe: Optional[list[str]] = typer.Option(None, "--probe", help="compare only these probes/surfaces/gauges; "
                                               "repeatable"),
     cutoff: float = typer.Option(20.0, "--cutoff", help="low-pass cutoff for the filtered peak [Hz]; 0: none"),
@@ -31,14 +32,16 @@ def compare(
 ) -> None:
     """For each common probe: arrival, peak, filtered peak, impulse and RMS difference; a table on stdout,
     compare.csv and compare.md in the first run directory, overlay figures in its figures/."""
-    from ..compare import Settings, compare as run_compare, read_reference, table_text, write_outputs
+    from ..compare import (KINDS, Settings, case_references, dataset_series, read_reference, run_datasets,
+                           table_text, unmatched, write_outputs)
+    from ..compare import compare as run_compare
 
     for d in dirs:
         if not Path(d).is_dir():
             typer.echo(f"{d}: not a run directory", err=True)
             raise typer.Exit(2)
-    if ref_kind not in ("pressure", "force", "elevation"):
-        typer.echo(f"--ref-kind: expected pressure, force or elevation, got {ref_kind!r}", err=True)
+    if ref_kind not in KINDS:
+        typer.echo(f"--ref-kind: expected one of {', '.join(KINDS)}, got {ref_kind!r}", err=True)
         raise typer.Exit(2)
     window = None
     if rms_window:
@@ -55,16 +58,34 @@ def compare(
             raise typer.Exit(2)
         try:
             ref = read_reference(reference, scale_time=scale_time, scale_value=scale_value, ref_probe=ref_probe,
-                                 kind=ref_kind)
-        except (ValueError, IndexError) as exc:
+                                 kind=ref_kind, time_offset=time_offset)
+        except (ValueError, IndexError, UnicodeDecodeError) as exc:
             typer.echo(f"--reference: cannot read {reference}: {exc}", err=True)
+            raise typer.Exit(2)
+    else:  # the records the case names (references:)
+        try:
+            ref = case_references(dirs[0]) or None
+        except (OSError, ValueError, IndexError, KeyError) as exc:
+            typer.echo(f"references: cannot read the case's reference records: {exc}", err=True)
             raise typer.Exit(2)
     st = Settings(cutoff_hz=cutoff if cutoff > 0 else None, threshold=threshold, impulse_window_s=impulse_window,
                   rms_window=window)
     cmp = run_compare(list(dirs), ref, list(probe) if probe else None, st)
+    missing = unmatched(ref or [], cmp)
+    if ref and len(missing) == len(ref):
+        have = sorted({f"{s.kind} {s.name}" for d in dirs for ds in run_datasets(d).values()
+                       for s in dataset_series(ds, "")})
+        typer.echo(f"the reference's series ({', '.join(f'{s.kind} {s.name}' for s in ref)}) match none of the "
+                   f"runs' ({', '.join(have) or 'none'}): name the run's series with --ref-probe or --ref-kind",
+                   err=True)
+        raise typer.Exit(1)
     if not cmp.rows:
         typer.echo("no common probes, surfaces or gauges to compare", err=True)
         raise typer.Exit(1)
+    for s in missing:
+        typer.echo(f"warning: reference {s.run}: {s.kind} {s.name} matches no run series; left out", err=True)
+    typer.echo("compared: " + "; ".join(f"{kind} {name} ({', '.join(s.run for s in ss)})"
+                                        for (kind, name), ss in cmp.series.items()))
     typer.echo(table_text(cmp))
     written = write_outputs(cmp, dirs[0], figures=not no_figures)
     typer.echo(f"wrote {', '.join(str(p) for p in written[:2])}"
