@@ -5,9 +5,9 @@ each plan step's own estimate (its manifest's ``estimate`` hook), and what canno
 Every number here is an estimate from the scene's geometry and, for wall time, from throughput
 measured on this project's machines (each plugin says which); none is a promise.
 
-What is refused (``problems``): a case whose water fills no lattice site at its ``dp``, and sampled
+What is refused (``problems``): a case whose water fills no lattice site at its ``dp``, sampled
 series or snapshots that would need more memory or disk than :data:`MAX_OUTPUT_BYTES` (override
-with ``TSUNAMICASE_MAX_OUTPUT_BYTES``). What is warned about: a structure that takes water out of
+with ``TSUNAMICASE_MAX_OUTPUT_BYTES``), and a run that needs more memory than the machine has. What is warned about: a structure that takes water out of
 the initial water body (the particles there are not made), and values outside the ranges
 :mod:`tsunamicase.plausibility` states.
 """
@@ -15,6 +15,7 @@ the initial water body (the particles there are not made), and values outside th
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -159,9 +160,21 @@ def plan_estimate(scene, plan, loaded, registry) -> Estimate:
         if snap > cap:
             est.problems.append(("requests.snapshots.interval", f"the {step.plugin} snapshots would take "
                                  f"{fmt_bytes(snap)} of disk, over the limit of {fmt_bytes(cap)}; raise the interval"))
+    ram = physical_memory()
+    if ram and est.memory_bytes > ram:
+        est.problems.append(("resolution.dp", f"the run needs about {fmt_bytes(est.memory_bytes)} of memory; this "
+                             f"machine has {fmt_bytes(ram)}: make resolution.dp larger or the domain smaller"))
     if est.wall_s > 0:
         est.rows.append(("wall time", f"about {fmt_duration(est.wall_s)} on this machine class (2 cores)"))
     return est
+
+
+def physical_memory() -> float:
+    """Bytes of physical memory of this machine (0 where the system does not say)."""
+    try:
+        return float(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES"))
+    except (ValueError, OSError, AttributeError):
+        return 0.0
 
 
 def fmt_bytes(n: float) -> str:

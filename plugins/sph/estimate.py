@@ -5,9 +5,11 @@ layers on the tank's floor and walls and round each structure's bounding box. St
 time step ``cfl h / c0`` (kernels/timestep.py; the flow shortens it, so the count is a lower bound).
 Wall time: from the throughput measured on this project's 2-core machines
 (benchmarks/RESULTS.md: 3.0 M particle-steps/s in 2-D and 0.6 M in 3-D with two threads, DBC; the
-ghost-node boundary about halves it). Memory: 0.3 GB for the interpreter and compiled kernels plus
-1.5 kB per particle, measured from the peak resident size of 2-D dam breaks of 88k and 337k
-particles (the 3-D figure, 2.3 kB, scales the vectors by 3/2 and is not measured). A structure
+ghost-node boundary about halves it). Memory: 0.4 GB for the interpreter and compiled kernels plus
+340 B per particle in 2-D and 540 B in 3-D (peak resident size of runs whose tank the water fills:
+2-D 83k and 326k particles, 312 and 393 MB; Kleefsman 3-D 213k and 732k, 398 and 678 MB), or, when
+more, what the generator's lattice over the whole tank takes: 141 B per site in 2-D and 195 B in
+3-D (generating a 16 x 6 m tank at dp 5 mm and 2.5 mm, and Kleefsman's at 3 cm). A structure
 thinner than dp is refused: no lattice site lies inside it.
 """
 
@@ -23,8 +25,9 @@ from .options import SPHOptions
 
 THROUGHPUT = {2: 3.0e6, 3: 0.6e6}  # particle-steps per second, 2 threads, DBC (benchmarks/RESULTS.md)
 GHOST_COST = {"mdbc": 2.0}  # slow-down of a boundary that interpolates at ghost nodes
-BASE_BYTES, PARTICLE_BYTES = 0.3e9, {2: 1.5e3, 3: 2.3e3}
+BASE_BYTES, PARTICLE_BYTES = 0.4e9, {2: 340.0, 3: 540.0}
 SNAPSHOT_BYTES = {2: 80.0, 3: 80.0}  # per particle: position, velocity, density, pressure, kind, vertex
+LATTICE_BYTES = {2: 141.0, 3: 195.0}  # per lattice site while the particles are generated (measured)
 
 
 def _boundary_particles(scene, layers: int) -> float:
@@ -56,7 +59,9 @@ def estimate(scene, effects, options: dict) -> dict:
     evals = 1 if o.integrator == "verlet" else 2
     rate = THROUGHPUT[dim] / GHOST_COST.get(o.boundary, 1.0)
     wall = n * steps * evals / rate
-    memory = BASE_BYTES + PARTICLE_BYTES[dim] * n
+    # the generator lays a lattice over the whole tank (and its boundary layers), water or not
+    sites = float(np.prod((np.asarray(scene.tank_hi) - np.asarray(scene.tank_lo)) / dp + 2 * layers + 1))
+    memory = BASE_BYTES + max(PARTICLE_BYTES[dim] * n, LATTICE_BYTES[dim] * sites)
     out = {"rows": [("particles", f"{fluid:,.0f} fluid + {boundary:,.0f} boundary ({layers} layers)"),
                     ("time step", f"{dt:.3g} s at rest (h = {h:.3g} m, c0 = {c0:.3g} m/s, CFL {o.cfl:g})"),
                     ("steps", f"at least {steps:,.0f}"),
