@@ -69,6 +69,7 @@ class Scene:
     snapshot_interval: float | None
     case: LoadedCase
     paddle_motion: object | None = None  # tsunamicase.waves.PaddleMotion when the case has a wave maker
+    initial_waves: dict = field(default_factory=dict)  # index into still_water -> waves.SolitaryProfile
     notes: list[str] = field(default_factory=list)  # what the resolved input implies (paddle stroke, ...)
     warnings: list[tuple[str, str]] = field(default_factory=list)
 
@@ -121,6 +122,8 @@ class Scene:
             h = max(h, level - bed_min)
         if self.wave is not None and hasattr(self.wave.spec, "depth"):
             h = max(h, self.wave.spec.depth)
+        for prof in self.initial_waves.values():
+            h = max(h, prof.depth + prof.height)
         return h
 
 
@@ -167,6 +170,7 @@ class _Resolving:
     hi: np.ndarray | None = None
     tank: SceneStructure | None = None
     bed: np.ndarray | None = None
+    waves: dict = field(default_factory=dict)  # index into still water -> SolitaryProfile at t = 0
 
     @property
     def s(self):
@@ -250,8 +254,35 @@ def _resolve_water(r: _Resolving):
             xs = np.linspace(x0, x1, 200)
             if np.all(r.bed_z(xs) >= st.level):
                 problems.append((f"water.{i}.still.level", "the bed lies above this level everywhere: no water"))
+            if st.solitary is not None:
+                r.waves[len(still)] = _initial_solitary(r, st, i, x0, x1)
             still.append((float(st.level), float(x0), float(x1)))
     return blocks, still
+
+
+def _initial_solitary(r: _Resolving, st, i: int, x0: float, x1: float):
+    """The solitary wave of ``water[i].still.solitary``, checked: inside its water, unbroken, whole."""
+    from .waves import SolitaryProfile
+
+    sw, key = st.solitary, f"water.{i}.still.solitary"
+    depth = sw.depth if sw.depth is not None else float(st.level - r.bed_z(np.array([sw.crest_x]))[0])
+    if depth <= 0:
+        r.problems.append((key + ".crest_x", f"the bed at x = {sw.crest_x} m lies above the still water: no depth "
+                           "for the wave"))
+        return None
+    prof = SolitaryProfile(sw.height, depth, sw.crest_x, r.s.fluid.gravity)
+    if not x0 <= sw.crest_x <= x1:
+        r.problems.append((key + ".crest_x", f"the crest x = {sw.crest_x} m lies outside its water {x0}..{x1} m"))
+    if sw.height / depth > 0.78:
+        r.problems.append((key + ".height", f"H/h = {sw.height / depth:.3g}: a solitary wave breaks above about "
+                           "0.78 (McCowan); the theory gives no wave to start from"))
+    elif sw.height / depth > 0.6:
+        r.warns.append((key + ".height", f"H/h = {sw.height / depth:.3g}: first-order theory is poor this high; "
+                        "the wave will reshape as it runs"))
+    if sw.crest_x - prof.half_length < x0 or sw.crest_x + prof.half_length > x1:
+        r.warns.append((key + ".crest_x", f"the wave's effective length ({2 * prof.half_length:.3g} m) does not fit "
+                        f"in its water {x0}..{x1} m around the crest: the wave is cut off"))
+    return prof
 
 
 def _resolve_structures(r: _Resolving) -> list[SceneStructure]:
@@ -471,7 +502,7 @@ def _resolve(case, problems, warns) -> Scene:
         nu=s.fluid.kinematic_viscosity, tank_lo=r.lo, tank_hi=r.hi, periodic_axis=periodic, bed=r.bed,
         water_blocks=blocks, still_water=still, wave=s.wave, structures=structures, tank=r.tank, probes=probes,
         gauges=gauges, vprobe_names=vnames, vprobe_position=vpos, surfaces=ps.surfaces, front_axis=front_axis,
-        paddle_motion=motion, notes=notes,
+        paddle_motion=motion, notes=notes, initial_waves={k: v for k, v in r.waves.items() if v is not None},
         snapshot_interval=s.requests.snapshots.interval if s.requests.snapshots else None, case=case)
 
 

@@ -73,10 +73,20 @@ class Bathymetry(Strict):
         return v
 
 
+class SolitaryInitial(Strict):
+    height: PositiveFloat = Field(..., description="wave height H above the still water [m]")
+    crest_x: float = Field(..., description="x of the crest at t = 0; the wave travels towards +x [m]")
+    depth: PositiveFloat | None = Field(None, description="still-water depth h of the theory [m] (default: the "
+                                        "level minus the bed under the crest)")
+
+
 class StillWater(Strict):
     level: float = Field(..., description="absolute elevation z of the still-water surface [m]")
     x_min: float | None = Field(None, description="still water starts at this x [m] (default: tank start)")
     x_max: float | None = Field(None, description="still water ends at this x [m] (default: tank end)")
+    solitary: SolitaryInitial | None = Field(None, description="a solitary wave on this water at t = 0 (surface "
+                                             "and velocity from the paddle's theory, tsunamicase.waves), so "
+                                             "that no flume need make it")
 
 
 class WaterBlock(Strict):

@@ -85,6 +85,45 @@ def solitary(height: float, depth: float, g: float = 9.81, start: float = 0.0, n
     return _shift(PaddleMotion(t, x, u, info), start)
 
 
+@dataclass
+class SolitaryProfile:
+    """A solitary wave at an instant, as an initial condition: the same first-order (Boussinesq)
+    theory as the paddle's Goring trajectory. Surface eta = H sech^2(k (x - xc)), k = sqrt(3H/4h^3);
+    depth-averaged velocity u = c eta / (h + eta), c = sqrt(g (h + H)), travelling towards +x; the
+    vertical velocity from continuity with u uniform over the depth, w = -(z - z_bed) du/dx."""
+
+    height: float
+    depth: float
+    crest_x: float
+    g: float = 9.81
+
+    @property
+    def k(self) -> float:
+        return float(np.sqrt(3.0 * self.height / (4.0 * self.depth ** 3)))
+
+    @property
+    def celerity(self) -> float:
+        return float(np.sqrt(self.g * (self.depth + self.height)))
+
+    @property
+    def half_length(self) -> float:
+        """Half the wave's effective length, (3.8 + H/h)/k (Goring's duration times c, halved)."""
+        return (3.8 + self.height / self.depth) / self.k
+
+    def eta(self, x) -> np.ndarray:
+        return self.height / np.cosh(self.k * (np.asarray(x, float) - self.crest_x)) ** 2
+
+    def velocity(self, x, z, z_bed) -> tuple[np.ndarray, np.ndarray]:
+        """(u, w) at points (x, z) over a bed at z_bed [m s-1]."""
+        x = np.asarray(x, float)
+        eta = self.eta(x)
+        h, c = self.depth, self.celerity
+        u = c * eta / (h + eta)
+        deta = -2.0 * self.k * eta * np.tanh(self.k * (x - self.crest_x))
+        dudx = c * h / (h + eta) ** 2 * deta
+        return u, -(np.asarray(z, float) - np.asarray(z_bed, float)) * dudx
+
+
 def regular(height: float, period: float, depth: float, ramp_periods: float = 2.0, duration: float = 1e4,
             g: float = 9.81, start: float = 0.0) -> PaddleMotion:
     """Sinusoidal piston motion for target height H and period T, with a cosine ramp-up."""

@@ -27,6 +27,11 @@ def check_input(scene, effects, options: dict) -> list[tuple[str, str]]:
     if scene.tank_lo is None:
         problems.append(("domain.tank", "the OpenFOAM plugin needs a tank (domain.tank)"))
         return problems
+    for i, w in enumerate(scene.spec.water):
+        if w.still is not None and w.still.solitary is not None:
+            problems.append((f"water.{i}.still.solitary", "the OpenFOAM plugin does not set an initial wave (its "
+                             "alpha and U fields start at rest); give the wave with a paddle (wave: "
+                             "solitary_piston) or run this scene with SPH alone"))
     if scene.periodic_axis is not None:
         problems.append(("domain.periodic", "periodic domains are not written for OpenFOAM"))
     return problems + check_scene(scene, dict(options or {}))

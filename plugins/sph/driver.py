@@ -110,8 +110,8 @@ class SPHRun:
         extra.update(self.boundary.extra_arrays(parts))
         if self.motion is not None:
             extra["x_rest"] = parts.pos[:, 0].copy()
-        self.state = ParticleState(parts.pos, np.zeros_like(parts.pos), parts.rho, parts.mass, parts.kind,
-                                   extra=extra)
+        vel = parts.vel if parts.vel is not None else np.zeros_like(parts.pos)  # an initial wave's, or at rest
+        self.state = ParticleState(parts.pos, vel, parts.rho, parts.mass, parts.kind, extra=extra)
         offset = o.probe_offset if o.probe_offset is not None else self.h / dp
         self.probe_offset = offset
         self.measure = Measurements(scene, effects, self.grid, self.h, o.kernel, offset, o.probe_wet_threshold)

@@ -45,6 +45,7 @@ class Particles:
     tag: np.ndarray  # 0 fluid, 1 tank/bed, 2 structure, 3 paddle (moving)
     ghost: np.ndarray  # offset from each boundary particle to its mirror across the wall (0 for fluid)
     info: dict = field(default_factory=dict)
+    vel: np.ndarray | None = None  # initial velocity (an initial wave's); None: at rest
 
 
 TAG_FLUID, TAG_TANK, TAG_STRUCTURE, TAG_PADDLE = 0, 1, 2, 3
@@ -156,10 +157,11 @@ def generate(scene, h: float, layers: int, paddle: float | None = None, hydrosta
         m = np.all((pts >= blo) & (pts <= bhi), axis=1)
         wet |= m
         surf[m] = np.maximum(surf[m], bhi[-1])
-    for level, x0, x1 in scene.still_water:
-        m = (pts[:, -1] <= level) & (pts[:, 0] >= x0) & (pts[:, 0] <= x1)
+    for j, (level, x0, x1) in enumerate(scene.still_water):
+        top = level + _wave_eta(scene, j, pts[:, 0])
+        m = (pts[:, -1] <= top) & (pts[:, 0] >= x0) & (pts[:, 0] <= x1)
         wet |= m
-        surf[m] = np.maximum(surf[m], level)
+        surf[m] = np.maximum(surf[m], top[m])
     fluid = wet & open_
     extra = np.zeros((0, dim))
     if fit_bed and scene.bed is not None:
@@ -204,7 +206,28 @@ def generate(scene, h: float, layers: int, paddle: float | None = None, hydrosta
     wall_lo, wall_hi = lattice_walls(scene, axes)
     info = {"n_fluid": int(fluid.sum()) + len(extra), "n_boundary": n_bnd, "layers": layers, "wall_lo": wall_lo,
             "wall_hi": wall_hi}
-    return Particles(out_pos, kind, rho, mass, tags, gh, info)
+    return Particles(out_pos, kind, rho, mass, tags, gh, info, _initial_velocity(scene, out_pos, kind))
+
+
+def _wave_eta(scene, j: int, x: np.ndarray) -> np.ndarray:
+    """The initial wave's surface above still water ``j`` at x (0 without one)."""
+    prof = getattr(scene, "initial_waves", {}).get(j)
+    return prof.eta(x) if prof is not None else np.zeros(len(x))
+
+
+def _initial_velocity(scene, pos: np.ndarray, kind: np.ndarray) -> np.ndarray | None:
+    """The fluid's velocity under each initial wave (tsunamicase.waves.SolitaryProfile), None without one."""
+    waves = getattr(scene, "initial_waves", {})
+    if not waves:
+        return None
+    vel = np.zeros_like(pos)
+    for j, prof in waves.items():
+        level, x0, x1 = scene.still_water[j]
+        x, z = pos[:, 0], pos[:, -1]
+        m = (kind == FLUID) & (x >= x0) & (x <= x1) & (z <= level + prof.eta(x) + scene.dp)
+        u, w = prof.velocity(x[m], z[m], scene.bed_z(x[m]))
+        vel[m, 0], vel[m, -1] = u, w
+    return vel
 
 
 def fit_columns_to_bed(scene, pts, fluid, open_, under_bed, surf, shape) -> tuple[np.ndarray, np.ndarray]:
@@ -329,9 +352,9 @@ def _water_surface(scene, x: np.ndarray) -> np.ndarray:
     for blo, bhi in scene.water_blocks:
         m = (x >= blo[0]) & (x <= bhi[0])
         surf[m] = np.maximum(surf[m], bhi[-1])
-    for level, x0, x1 in scene.still_water:
+    for j, (level, x0, x1) in enumerate(scene.still_water):
         m = (x >= x0) & (x <= x1)
-        surf[m] = np.maximum(surf[m], level)
+        surf[m] = np.maximum(surf[m], level + _wave_eta(scene, j, x[m]))
     return surf
 
 

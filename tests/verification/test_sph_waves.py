@@ -17,47 +17,13 @@ import numpy as np
 import pytest
 
 from tests.helpers.sph_runs import run_cached
+from tests.helpers.waves import solitary_errors
 from tests.helpers.targets import tolerance
 from tsunamicase.wave_records import zero_crossing_waves
 from tsunamicase.dispersion import dispersion_k
 
 G = 9.81
 H0 = 0.4
-
-
-def crest(t, eta):
-    """Time and height of the crest: the largest sample refined by a parabola through its neighbours."""
-    i = int(np.argmax(eta))
-    if 0 < i < len(eta) - 1:
-        a, b, c = eta[i - 1], eta[i], eta[i + 1]
-        den = a - 2.0 * b + c
-        off = 0.5 * (a - c) / den if den != 0.0 else 0.0
-        return t[i] + off * (t[1] - t[0]), b - 0.25 * (a - c) * off
-    return t[i], eta[i]
-
-
-def front_time(t, eta, level):
-    """First time the rising front reaches ``level`` (linear between samples)."""
-    i = int(np.argmax(eta >= level))
-    return float(t[i - 1] + (level - eta[i - 1]) / (eta[i] - eta[i - 1]) * (t[i] - t[i - 1]))
-
-
-def solitary_errors(ds, H):
-    t = ds.time.values
-    x = ds.gauge_position.values[:, 0]
-    c_th = np.sqrt(G * (H0 + H))
-    k = np.sqrt(3.0 * H / (4.0 * H0 ** 3))
-    heights, profile, tc = [], [], []  # tc: when the front passes H/2 (the flat crest's time is ill-defined)
-    for j in range(len(x)):
-        eta = ds.elevation.values[:, j]
-        t_peak, h = crest(t, eta)
-        heights.append(h)
-        tc.append(front_time(t, eta, 0.5 * H))
-        shape = H / np.cosh(k * c_th * (t - t_peak)) ** 2
-        over = shape > 0.5 * H
-        profile.append(np.abs(eta[over] - shape[over]).max() / H)
-    celerity = np.polyfit(tc, x, 1)[0]
-    return np.array(heights) / H - 1.0, celerity / c_th - 1.0, np.array(profile)
 
 
 SOLITARY_RUNS = {0.3: (), 0.1: ("wave.solitary_piston.height=0.04", "time.end=4.6")}
@@ -72,7 +38,7 @@ def test_solitary_wave(ratio, tmp_path):
     assert code == 0
     # the crest passed the last gauge at least 0.2 s before the run ends
     assert float(ds.time[-1] - ds.time[int(np.argmax(ds.elevation.values[:, -1]))]) >= 0.2
-    dh, dc, prof = solitary_errors(ds, ratio * H0)
+    dh, dc, prof = solitary_errors(ds, ratio * H0, H0)
     # measured (h0/dp = 20, coef_h 1.2, mDBC): H/h0 = 0.3: heights +0.2/+0.9/-1.6 %, celerity -1.5 %,
     #   profile 6.1/5.8/3.8 %; H/h0 = 0.1: heights +4.8/+3.5/+2.8 %, celerity -0.8 %, profile 6.1/5.1/5.9 %
     assert np.all(np.abs(dh) <= tolerance("solitary_height")), dh
