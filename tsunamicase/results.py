@@ -24,6 +24,8 @@ VARIABLES: dict[str, tuple[tuple[str, ...], str, str]] = {
     "probe_tributary": (("probe",), "m2", "tributary area of a panel probe (m per metre of width in 2-D)"),
     "probe_surface": (("probe",), "1", "face the probe belongs to ('structure.face', empty for points)"),
     "elevation": (("time", "gauge"), "m", "free-surface elevation above still water"),
+    "inundation_depth": (("time", "gauge"), "m", "water depth above the local ground at the gauge, 0 when dry"),
+    "gauge_ground": (("gauge",), "m", "elevation of the ground (bed) under the gauge"),
     "gauge_position": (("gauge", "haxis"), "m", "horizontal position of the gauge line"),
     "velocity": (("time", "vprobe", "axis"), "m s-1", "fluid velocity at probes"),
     "vprobe_position": (("vprobe", "axis"), "m", "velocity probe position"),
@@ -148,3 +150,20 @@ class RunDir:
 
     def write_json(self, path: Path, data) -> None:
         self.write_text(path, json.dumps(data, indent=2) + "\n")
+
+
+def add_inundation(ds: xr.Dataset, ground, still_level: float) -> xr.Dataset:
+    """``inundation_depth(time, gauge)`` from ``elevation`` (above still water): the water depth above
+    the ground at each gauge, 0 where the gauge is dry (on land, where ``elevation`` reads the ground
+    above still water). Plugin-agnostic: every plugin's gauges report the surface the same way."""
+    if "elevation" not in ds or "gauge" not in ds["elevation"].dims:
+        return ds
+    ground = np.asarray(ground, float)
+    depth = ds["elevation"].values + float(still_level) - ground[None, :]
+    depth = np.where(np.isnan(depth), np.nan, np.maximum(depth, 0.0))
+    dim = int(ds.attrs.get("dimension", 2))
+    ds = ds.copy()
+    ds["inundation_depth"] = variable("inundation_depth", depth, dim)
+    ds["gauge_ground"] = variable("gauge_ground", ground, dim)
+    return ds
+

@@ -33,7 +33,7 @@ from .plan import Plan, make_plan
 from .plugin_api import STATUS_COMPLETED, STATUS_INTERRUPTED, STATUSES, PluginError, RunContext
 from .registry import discover
 from .metadata import run_metadata
-from .results import RunDir, read_dataset, write_dataset
+from .results import RunDir, add_inundation, read_dataset, write_dataset
 from .summary import summarize
 from .scene import Scene, resolve
 
@@ -284,6 +284,9 @@ def _finish_attrs(ds: xr.Dataset, plugin: str, registry, loaded: LoadedCase, sce
         a.setdefault("wall_time_s", float(wall))
         a["wall_time_total_s"] = float(wall)  # the step as the user waited for it: set-up and compiling too
     a.update(meta)
+    if len(scene.gauges.names) and "gauge" in ds.dims:  # on land the depth above ground, 0 when dry
+        ds = add_inundation(ds, scene.gauges.bed, scene.gauges.still_level)
+        a = ds.attrs
     a["case_yaml"] = loaded.text
     a["case_dir"] = str(loaded.base_dir.resolve())  # where the case's relative paths (references) point
     return ds
