@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import csv
 import math
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -50,14 +51,21 @@ def pick_series(ds, variable: str, run: str) -> Series:
 
 
 def bench(case: Path, dps: list[float], variable: str, *, plugin: str = "sph", out: Path | None = None,
-          sets: list[str] = (), reference: list[Series] | None = None, threads: int | None = None) -> list[BenchRow]:
+          sets: list[str] = (), reference: list[Series] | None = None, threads: int | None = None,
+          say=lambda line: None) -> list[BenchRow]:
+    """``say(line)`` hears of each run as it starts and ends (the CLI prints it). A bench directory
+    is rerun from scratch (its runs are overwritten)."""
     base = Path(out) if out is not None else Path("runs") / (Path(case).stem + "_bench")
     runs = []
-    for dp in dps:
+    for i, dp in enumerate(dps, 1):
         loaded = load_case(case, list(sets) + [f"resolution.dp={dp}"])
         rd = base / f"dp_{dp:g}"
-        run_case(loaded, rd, only=plugin, threads=threads, quiet=True, progress=False)
+        say(f"bench: run {i}/{len(dps)}, dp = {dp:g} m -> {rd}")
+        t0 = time.perf_counter()
+        outcome = run_case(loaded, rd, only=plugin, threads=threads, overwrite=True, quiet=True, progress=False)
         ds = read_dataset(rd / f"{plugin}.nc")
+        say(f"bench: run {i}/{len(dps)} {outcome.statuses.get(plugin, '?')} in {time.perf_counter() - t0:.1f} s "
+            f"({ds.attrs.get('n_particles', ds.attrs.get('n_cells', '?'))} particles or cells)")
         runs.append((dp, ds))
     ref = reference[0] if reference else None
     if ref is None:

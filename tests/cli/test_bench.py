@@ -24,6 +24,11 @@ def test_bench_two_resolutions(tmp_path, cases_dir):
     assert float(rows[0]["rms_error"]) > 0.0
     assert int(rows[1]["size"]) > int(rows[0]["size"])
     assert (tmp_path / "bench.png").is_file()
+    assert "bench: run 1/2, dp = 0.04 m" in res.output and "bench: run 2/2 completed in" in res.output
+    # a second bench into the same directory reruns it (its runs are overwritten, not refused)
+    res = CliRunner().invoke(app, ["bench", str(cases_dir / "dambreak_2d.yaml"), "--dp", "0.04",
+                                   "--set", "time.end=0.05", "--out", str(tmp_path)])
+    assert res.exit_code == 0, res.output
 
 
 def test_bench_bad_dp(cases_dir):

@@ -144,3 +144,17 @@ def test_energy_budget_of_a_paddle_balances_its_work(tmp_path):
     assert ds.work_boundaries.attrs["units"] == "J m-1"
     assert w[-1] > 0.0 and np.all(np.diff(w) > -1e-9 * w[-1])  # the piston pushes: work only grows
     assert np.abs(e - w).max() < 0.04 * w[-1], (np.abs(e - w).max(), w[-1])
+
+
+def test_first_checkpoint_comes_early(tmp_path, monkeypatch):
+    # a hard kill 300 s into a run (the default checkpoint interval) lost everything: the first
+    # checkpoint now comes FIRST_CHECKPOINT_S (30 s) after the start, the others at the interval
+    import tsunamicase_sph.driver as drv
+
+    ckpt = tmp_path / "a" / "checkpoint" / drv.CHECKPOINT
+    monkeypatch.setattr(drv, "FIRST_CHECKPOINT_S", 0.0)  # at the first output, whatever the wall time
+    make_run(tmp_path / "a", SETS).run()
+    assert ckpt.is_file()
+    monkeypatch.setattr(drv, "FIRST_CHECKPOINT_S", 1e9)  # without it, 300 s: none in a short run
+    make_run(tmp_path / "b", SETS).run()
+    assert not (tmp_path / "b" / "checkpoint" / drv.CHECKPOINT).is_file()

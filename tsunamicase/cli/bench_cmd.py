@@ -42,7 +42,8 @@ def bench(case: Path = typer.Argument(..., help="case YAML file"),
         ref = read_reference(reference, scale_time=scale_time, scale_value=scale_value,
                              ref_probe=name or kind, kind=kind if name else variable)
     try:
-        rows = run_bench(case, dps, variable, plugin=plugin, out=out, sets=set_ or [], reference=ref, threads=threads)
+        rows = run_bench(case, dps, variable, plugin=plugin, out=out, sets=set_ or [], reference=ref, threads=threads,
+                         say=lambda line: typer.echo(line, err=True))
     except (CaseError, PlanError) as exc:
         handle(exc)
     except KeyError as exc:
