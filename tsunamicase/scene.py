@@ -3,9 +3,8 @@
 ``resolve(case)`` turns a validated :class:`~tsunamicase.caseio.LoadedCase` into a
 :class:`Scene`, checking what needs the whole case (water in the tank, probes in the
 domain, panels naming existing faces) and collecting warnings for physically
-doubtful input. Every plugin measures at the probes listed here, with the same
-names, positions, normals and tributary weights (m² in 3-D, m per metre of width in
-2-D), so a face force is ``F = sum(p_i * w_i)`` whichever solver made ``p``.
+doubtful input. The probes, gauges and velocity probes are expanded in
+:mod:`tsunamicase.probes`; what the resolution steps share is :mod:`tsunamicase.resolving`.
 """
 
 from __future__ import annotations
@@ -18,26 +17,12 @@ import numpy as np
 
 from .caseio import CaseError, LoadedCase
 from .files import data_file
-from .sections import plugin_requests
+from .probes import Gauges, PressureProbes, resolve_gauges, resolve_probes, resolve_velocity_probes
+from .resolving import MAX_CELLS_PER_AXIS, Resolving, inside, vec
 from .structures import GeometryError, SceneStructure, build_structure, tank_structure
 from .waves_check import check_wave
 
-
-@dataclass
-class PressureProbes:
-    names: list[str] = field(default_factory=list)
-    position: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
-    normal: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
-    weight: np.ndarray = field(default_factory=lambda: np.zeros(0))
-    surface: list[str] = field(default_factory=list)  # "struct.face" or "" for point probes
-
-
-@dataclass
-class Gauges:
-    names: list[str] = field(default_factory=list)
-    position: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))  # (x,) in 2-D, (x, y) in 3-D
-    bed: np.ndarray = field(default_factory=lambda: np.zeros(0))  # bed elevation under the gauge [m]
-    still_level: float = 0.0  # elevation of still water [m]; elevation is reported relative to it
+__all__ = ["Scene", "resolve", "emit_warnings", "Gauges", "PressureProbes"]
 
 
 @dataclass
@@ -127,18 +112,6 @@ class Scene:
         return h
 
 
-MAX_CELLS_PER_AXIS = 1e6
-MAX_PANEL_PROBES = 1e6  # probes on one face; the shipped cases' largest face holds ~2,000
-
-
-def _vec(v, dim, key, what="a position"):
-    if len(v) != dim:
-        extra = " (2-D geometry in a 3-D case)" if dim == 3 and len(v) == 2 else ""
-        axes = "(x, z)" if dim == 2 else "(x, y, z)"
-        raise GeometryError(key, f"expected {dim} components {axes} for {what}, got {len(v)}{extra}")
-    return np.asarray(v, float)
-
-
 def resolve(case: LoadedCase) -> Scene:
     """Resolve a validated case into a scene; raise CaseError listing every problem."""
     problems: list[tuple[str, str]] = []
@@ -155,53 +128,12 @@ def resolve(case: LoadedCase) -> Scene:
     return scene
 
 
-def _inside(p, lo, hi, tol):
-    return bool(np.all(p >= lo - tol) and np.all(p <= hi + tol))
-
-
-@dataclass
-class _Resolving:
-    """What the steps of :func:`_resolve` share: the case, the tank, the bed and the problems found."""
-
-    case: LoadedCase
-    problems: list
-    warns: list
-    lo: np.ndarray | None = None
-    hi: np.ndarray | None = None
-    tank: SceneStructure | None = None
-    bed: np.ndarray | None = None
-    waves: dict = field(default_factory=dict)  # index into still water -> SolitaryProfile at t = 0
-
-    @property
-    def s(self):
-        return self.case.spec
-
-    @property
-    def dim(self) -> int:
-        return self.s.dimension
-
-    @property
-    def dp(self) -> float:
-        return self.s.resolution.dp
-
-    @property
-    def tol(self) -> float:
-        return 1e-9 * max(1.0, self.dp)
-
-    def bed_z(self, x):
-        x = np.asarray(x, float)
-        floor = self.lo[-1] if self.lo is not None else 0.0
-        if self.bed is None:
-            return np.full(x.shape, floor)
-        return np.maximum(np.interp(x, self.bed[:, 0], self.bed[:, 1]), floor)
-
-
-def _resolve_tank(r: _Resolving) -> int | None:
+def _resolve_tank(r: Resolving) -> int | None:
     """The tank (r.lo, r.hi, r.tank), the periodic axis, the time and the bed."""
     s, dim, dp = r.s, r.dim, r.dp
     if s.domain is not None:
-        lo = r.lo = _vec(s.domain.tank.min, dim, "domain.tank.min", "the tank corner")
-        hi = r.hi = _vec(s.domain.tank.max, dim, "domain.tank.max", "the tank corner")
+        lo = r.lo = vec(s.domain.tank.min, dim, "domain.tank.min", "the tank corner")
+        hi = r.hi = vec(s.domain.tank.max, dim, "domain.tank.max", "the tank corner")
         n_axis = (hi - lo) / dp
         if np.any(n_axis > MAX_CELLS_PER_AXIS):
             raise GeometryError("domain.tank", f"the tank spans {n_axis.max():.3g} particle spacings along an axis; "
@@ -229,15 +161,15 @@ def _resolve_tank(r: _Resolving) -> int | None:
     return periodic
 
 
-def _resolve_water(r: _Resolving):
+def _resolve_water(r: Resolving):
     """(blocks, still water) of the case, each checked against the tank and the bed."""
     lo, hi, tol, problems = r.lo, r.hi, r.tol, r.problems
     blocks, still = [], []
     for i, w in enumerate(r.s.water):
         if w.block is not None:
-            blo = _vec(w.block.min, r.dim, f"water.{i}.block.min", "the block corner")
-            bhi = _vec(w.block.max, r.dim, f"water.{i}.block.max", "the block corner")
-            if not (_inside(blo, lo, hi, tol) and _inside(bhi, lo, hi, tol)):
+            blo = vec(w.block.min, r.dim, f"water.{i}.block.min", "the block corner")
+            bhi = vec(w.block.max, r.dim, f"water.{i}.block.max", "the block corner")
+            if not (inside(blo, lo, hi, tol) and inside(bhi, lo, hi, tol)):
                 problems.append((f"water.{i}.block", f"water block {blo.tolist()}..{bhi.tolist()} lies outside "
                                  f"the tank {lo.tolist()}..{hi.tolist()}"))
             blocks.append((blo, bhi))
@@ -260,7 +192,7 @@ def _resolve_water(r: _Resolving):
     return blocks, still
 
 
-def _initial_solitary(r: _Resolving, st, i: int, x0: float, x1: float):
+def _initial_solitary(r: Resolving, st, i: int, x0: float, x1: float):
     """The solitary wave of ``water[i].still.solitary``, checked: inside its water, unbroken, whole."""
     from .waves import SolitaryProfile
 
@@ -285,7 +217,7 @@ def _initial_solitary(r: _Resolving, st, i: int, x0: float, x1: float):
     return prof
 
 
-def _resolve_structures(r: _Resolving) -> list[SceneStructure]:
+def _resolve_structures(r: Resolving) -> list[SceneStructure]:
     lo, hi, dp = r.lo, r.hi, r.dp
     structures = []
     for i, st in enumerate(r.s.structures):
@@ -296,7 +228,7 @@ def _resolve_structures(r: _Resolving) -> list[SceneStructure]:
             continue
         if ss.kind is not None and lo is None:
             r.problems.append((f"structures.{i}", "a structure in the flow needs domain.tank"))
-        elif ss.kind is not None and not (_inside(ss.lo, lo, hi, 1e-6) and _inside(ss.hi, lo, hi, 1e-6)):
+        elif ss.kind is not None and not (inside(ss.lo, lo, hi, 1e-6) and inside(ss.hi, lo, hi, 1e-6)):
             r.problems.append((f"structures.{i}.{ss.kind}", f"structure '{st.name}' extends outside the domain "
                                f"{lo.tolist()}..{hi.tolist()} (its bounds {np.round(ss.lo, 6).tolist()}.."
                                f"{np.round(ss.hi, 6).tolist()})"))
@@ -307,153 +239,7 @@ def _resolve_structures(r: _Resolving) -> list[SceneStructure]:
     return structures
 
 
-class _ProbeSet:
-    """The pressure probes as they are added: named points and the samples of face panels."""
-
-    def __init__(self, r: _Resolving, by_name: dict[str, SceneStructure]):
-        self.r, self.by_name = r, by_name
-        self.probes = PressureProbes(position=np.zeros((0, r.dim)), normal=np.zeros((0, r.dim)))
-        self.pos, self.nrm, self.wts = [], [], []
-        self.surfaces: dict[str, list[int]] = {}
-
-    def add_panel(self, struct, face, spacing, key):
-        label = f"{struct}.{face}"
-        if label in self.surfaces:
-            return
-        ss = self.by_name.get(struct)
-        if ss is None:
-            self.r.problems.append((key + ".structure", f"no structure named '{struct}' (have {sorted(self.by_name)})"))
-            return
-        if face not in ss.faces:
-            self.r.problems.append((key + ".face", f"structure '{struct}' has no face '{face}' (faces: "
-                                    f"{sorted(ss.faces)})"))
-            return
-        dp = self.r.dp
-        with np.errstate(over="ignore", invalid="ignore"):
-            n_probes = ss.faces[face].area / (spacing or dp) ** (self.r.dim - 1)
-        if spacing is not None and spacing < 0.25 * dp:
-            self.r.problems.append((key + ".spacing", f"panel spacing {spacing:g} m is under dp/4 ({0.25 * dp:g} m): "
-                                    f"the solver resolves nothing finer than dp, and the panel would hold "
-                                    f"{n_probes:.3g} probes"))
-            return
-        if not n_probes <= MAX_PANEL_PROBES:
-            self.r.problems.append((key, f"face '{label}' would hold {n_probes:.3g} panel probes at a spacing of "
-                                    f"{spacing or dp:g} m, more than {MAX_PANEL_PROBES:.0e}: check the structure's "
-                                    "size and the spacing"))
-            return
-        smp = ss.faces[face].sample(spacing or dp)
-        idx = []
-        for k in range(len(smp.points)):
-            idx.append(len(self.probes.names))
-            self.probes.names.append(f"{label}.{k:03d}")
-            self.probes.surface.append(label)
-            self.pos.append(smp.points[k])
-            self.nrm.append(smp.normals[k])
-            self.wts.append(smp.weights[k])
-        self.surfaces[label] = idx
-
-    def snap_normal(self, p):
-        """The normal of the face the point lies on (within 1e-6 of the domain scale), else zero."""
-        best, n = 1e-6 * max(1.0, float(np.abs(p).max())), np.zeros(self.r.dim)
-        for ss in self.by_name.values():
-            for f in ss.faces.values():
-                d = float(f.distance(p[None])[0])
-                if d <= best:
-                    best, n = d, f.normal_at(p)
-        return n
-
-    def add_point(self, name, p):
-        self.probes.names.append(name)
-        self.probes.surface.append("")
-        self.pos.append(p)
-        self.nrm.append(self.snap_normal(p))
-        self.wts.append(0.0)
-
-    def done(self) -> PressureProbes:
-        if self.pos:
-            self.probes.position, self.probes.normal = np.array(self.pos), np.array(self.nrm)
-            self.probes.weight = np.array(self.wts)
-        names = self.probes.names
-        dup = {n for n in names if names.count(n) > 1}
-        if dup:
-            self.r.problems.append(("requests.pressure", f"duplicate probe names {sorted(dup)}"))
-        return self.probes
-
-
-def _resolve_probes(r: _Resolving, by_name) -> _ProbeSet:
-    """Point probes, panels of the force requests, of loaded structures and of plugin requests, in that order."""
-    s, lo, hi = r.s, r.lo, r.hi
-    ps = _ProbeSet(r, by_name)
-    for i, pr in enumerate(s.requests.pressure):
-        key = f"requests.pressure.{i}"
-        if hasattr(pr, "panel"):
-            ps.add_panel(pr.panel.structure, pr.panel.face, pr.panel.spacing, key + ".panel")
-            continue
-        try:
-            p = _vec(pr.at, r.dim, key + ".at")
-        except GeometryError as exc:
-            r.problems.append((exc.key, str(exc)))
-            continue
-        if lo is not None and not _inside(p, lo, hi, 1e-6):
-            r.problems.append((key + ".at", f"probe '{pr.name}' at {p.tolist()} lies outside the domain "
-                               f"{lo.tolist()}..{hi.tolist()}"))
-        ps.add_point(pr.name, p)
-    for i, fr in enumerate(s.requests.force):
-        for face in fr.faces:
-            ps.add_panel(fr.structure, face, fr.spacing, f"requests.force.{i}")
-    for i, st in enumerate(s.structures):
-        if st.response is not None and st.response.needs_fluid():
-            for face in st.response.loaded_faces():
-                ps.add_panel(st.name, face, None, f"structures.{i}.response.faces")
-    for key, value, _, _ in plugin_requests(s):  # what a plugin's request needs of the scene (its hooks)
-        for struct, face, where in (value.panels(s) if hasattr(value, "panels") else []):
-            ps.add_panel(struct, face, None, where)
-        r.problems.extend(value.problems(s) if hasattr(value, "problems") else [])
-    return ps
-
-
-def _resolve_gauges(r: _Resolving, blocks, still) -> Gauges:
-    dim, lo, hi = r.dim, r.lo, r.hi
-    gauges = Gauges(position=np.zeros((0, dim - 1)))
-    gpos = []
-    for i, g in enumerate(r.s.requests.elevation):
-        key = f"requests.elevation.{i}"
-        if dim == 3 and g.y is None:
-            r.problems.append((key + ".y", "a 3-D gauge needs y"))
-            continue
-        p = np.array([g.x] if dim == 2 else [g.x, g.y], float)
-        if lo is not None and not _inside(p, lo[:-1], hi[:-1], 1e-6):
-            r.problems.append((key, f"gauge '{g.name}' at {p.tolist()} lies outside the domain"))
-        gauges.names.append(g.name)
-        gpos.append(p)
-    if gpos:
-        gauges.position = np.array(gpos)
-        gauges.bed = r.bed_z(gauges.position[:, 0])
-    levels = [lv for lv, *_ in still]
-    if levels:
-        gauges.still_level = float(max(levels))
-    elif blocks:
-        gauges.still_level = float(lo[-1]) if lo is not None else 0.0
-    return gauges
-
-
-def _resolve_velocity_probes(r: _Resolving):
-    vnames, vpos = [], []
-    for i, v in enumerate(r.s.requests.velocity):
-        key = f"requests.velocity.{i}.at"
-        try:
-            p = _vec(v.at, r.dim, key)
-        except GeometryError as exc:
-            r.problems.append((exc.key, str(exc)))
-            continue
-        if r.lo is not None and not _inside(p, r.lo, r.hi, 1e-6):
-            r.problems.append((key, f"velocity probe '{v.name}' at {p.tolist()} lies outside the domain"))
-        vnames.append(v.name)
-        vpos.append(p)
-    return vnames, np.array(vpos) if vpos else np.zeros((0, r.dim))
-
-
-def _resolve_wave(r: _Resolving):
+def _resolve_wave(r: Resolving):
     """The paddle's motion (None without a wave maker) and the notes it implies."""
     s, wave, notes = r.s, r.s.wave, []
     if wave is None:
@@ -467,7 +253,7 @@ def _resolve_wave(r: _Resolving):
 
 
 def _resolve(case, problems, warns) -> Scene:
-    r = _Resolving(case, problems, warns)
+    r = Resolving(case, problems, warns)
     s, dim = r.s, r.dim
     periodic = _resolve_tank(r)
     blocks, still = _resolve_water(r)
@@ -475,10 +261,10 @@ def _resolve(case, problems, warns) -> Scene:
     by_name = {ss.name: ss for ss in structures}
     if r.tank is not None:
         by_name.setdefault("tank", r.tank)
-    ps = _resolve_probes(r, by_name)
+    ps = resolve_probes(r, by_name)
     probes = ps.done()
-    gauges = _resolve_gauges(r, blocks, still)
-    vnames, vpos = _resolve_velocity_probes(r)
+    gauges = resolve_gauges(r, blocks, still)
+    vnames, vpos = resolve_velocity_probes(r)
     motion, notes = _resolve_wave(r)
 
     front_axis = None
