@@ -131,3 +131,16 @@ def test_mutated_cases_never_crash(tmp_path, cases_dir, op, key, value, sub):
     res = runner.invoke(app, ["validate", str(p)])
     assert res.exit_code in (0, 2), res.output
     assert res.exception is None or isinstance(res.exception, SystemExit), repr(res.exception)
+
+
+def test_fuzz_script_finds_nothing(capsys):
+    # benchmarks/fuzz_cases.py: 100 seeded mutations of the shipped cases through validate (the
+    # full 1,000 with first steps: docs/robustness.md): no traceback, none past 60 s
+    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "benchmarks"))
+    try:
+        import fuzz_cases
+    finally:
+        sys.path.pop(0)
+    assert fuzz_cases.main(["--n", "100", "--seed", "3"]) == 0
+    out = capsys.readouterr().out
+    assert "traceback       0" in out and "slow            0" in out
