@@ -74,7 +74,7 @@ MAX_DEPTH = 64  # nesting of mappings and lists; the shipped cases use at most 7
 
 
 class _CaseLoader(yaml.SafeLoader):
-    """Safe YAML that refuses a key given twice in one mapping and nesting past MAX_DEPTH."""
+    """Safe YAML that refuses nesting past MAX_DEPTH (duplicate keys: :func:`_duplicate_keys`)."""
 
     _depth = 0
 
@@ -88,27 +88,41 @@ class _CaseLoader(yaml.SafeLoader):
         finally:
             self._depth -= 1
 
-    def construct_mapping(self, node, deep=False):
-        seen: dict = {}
-        for key_node, _ in node.value:
-            key = self.construct_object(key_node, deep=True)
-            line = key_node.start_mark.line + 1
-            try:
-                if key in seen:
-                    self.duplicates.append((key, seen[key], line))
-                else:
-                    seen[key] = line
-            except TypeError:  # an unhashable key: the base class reports it
-                pass
-        return super().construct_mapping(node, deep=deep)
+
+MERGE = "tag:yaml.org,2002:merge"
+
+
+def _duplicate_keys(root) -> list[tuple[str, int, int]]:
+    """(key path, first line, second line) of every scalar key given twice in one mapping of the
+    composed YAML tree (merge keys, ``<<: *base``, are YAML's own way to repeat and are skipped)."""
+    out, stack, seen_nodes = [], [(root, ())], set()
+    while stack:
+        node, path = stack.pop()
+        if id(node) in seen_nodes:  # an alias: its node is walked once
+            continue
+        seen_nodes.add(id(node))
+        if isinstance(node, yaml.MappingNode):
+            first: dict = {}
+            for k, v in node.value:
+                if isinstance(k, yaml.ScalarNode) and k.tag != MERGE:
+                    line = k.start_mark.line + 1
+                    if k.value in first:
+                        out.append((".".join(map(str, path + (k.value,))), first[k.value], line))
+                    else:
+                        first[k.value] = line
+                stack.append((v, path + ((k.value,) if isinstance(k, yaml.ScalarNode) else ("?",))))
+        elif isinstance(node, yaml.SequenceNode):
+            stack.extend((v, path + (i,)) for i, v in enumerate(node.value))
+    return sorted(out, key=lambda d: d[1])
 
 
 def parse_yaml(text: str, source: str = "case") -> dict:
     loader = _CaseLoader(text)
-    loader.duplicates = []
     try:
         try:
-            data = loader.get_single_data()
+            node = loader.get_single_node()
+            duplicates = _duplicate_keys(node) if node is not None else []
+            data = loader.construct_document(node) if node is not None else None
         finally:
             loader.dispose()
     except yaml.MarkedYAMLError as exc:
@@ -119,9 +133,9 @@ def parse_yaml(text: str, source: str = "case") -> dict:
         raise CaseError([("", f"{source}: YAML error: {exc}")]) from None
     if not isinstance(data, dict):
         raise CaseError([("", f"{source}: the case must be a mapping of keys, got {type(data).__name__}")])
-    if loader.duplicates:
-        raise CaseError([(str(k), f"given twice in one mapping (lines {a} and {b}); give each key once")
-                         for k, a, b in loader.duplicates])
+    if duplicates:
+        raise CaseError([(k, f"given twice in one mapping (lines {a} and {b}); give each key once")
+                         for k, a, b in duplicates])
     if _too_many_values(data):
         raise CaseError([("", f"{source}: more than {MAX_VALUES:,} values once YAML aliases are expanded")])
     return data

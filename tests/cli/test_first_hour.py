@@ -215,3 +215,21 @@ def test_help_keeps_bracketed_words():
     res = invoke("compare", "--help")
     # rich read "[arrival, arrival + this]" as markup and printed "impulse over   "
     assert "impulse over [arrival, arrival + this] [s]" in " ".join(res.output.split())
+
+
+def test_yaml_merge_keys_still_read_and_nested_duplicates_name_their_path(tmp_path):
+    from tsunamicase.caseio import CaseError, parse_yaml
+
+    assert parse_yaml("base: &b {dp: 0.01}\nresolution:\n  <<: *b\n  dp: 0.02\n")["resolution"] == {"dp": 0.02}
+    with pytest.raises(CaseError) as exc:
+        parse_yaml("resolution:\n  dp: 1\n  dp: 2\n")
+    assert "resolution.dp: given twice in one mapping (lines 2 and 3)" in str(exc.value)
+
+
+def test_memory_limit_refuses_and_can_be_raised(monkeypatch):
+    monkeypatch.setenv("TSUNAMICASE_MAX_MEMORY_BYTES", "1e8")  # under the interpreter's own 0.4 GB
+    res = invoke("validate", CASES / "dambreak_2d.yaml")
+    refused(res, "resolution.dp")
+    assert "TSUNAMICASE_MAX_MEMORY_BYTES" in res.output
+    monkeypatch.setenv("TSUNAMICASE_MAX_MEMORY_BYTES", "1e12")
+    assert invoke("validate", CASES / "dambreak_2d.yaml").exit_code == 0
