@@ -7,9 +7,10 @@ measured on this project's machines (each plugin says which); none is a promise.
 
 What is refused (``problems``): a case whose water fills no lattice site at its ``dp``, sampled
 series or snapshots that would need more memory or disk than :data:`MAX_OUTPUT_BYTES` (override
-with ``TSUNAMICASE_MAX_OUTPUT_BYTES``), and a run that needs more memory than the machine has. What is warned about: a structure that takes water out of
-the initial water body (the particles there are not made), and values outside the ranges
-:mod:`tsunamicase.plausibility` states.
+with ``TSUNAMICASE_MAX_OUTPUT_BYTES``), and a run that needs more memory than the machine has
+(``TSUNAMICASE_MAX_MEMORY_BYTES`` overrides the machine's size). What is warned about: a structure
+that takes water out of an initial block of water (the particles there are not made), and values
+outside the ranges :mod:`tsunamicase.plausibility` states.
 """
 
 from __future__ import annotations
@@ -33,7 +34,12 @@ class Estimate:
     warnings: list[tuple[str, str]] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
     wall_s: float = 0.0
-    memory_bytes: float = 0.0
+    series_bytes: float = 0.0  # the sampled series, held in memory through a run
+    plugin_bytes: float = 0.0  # the largest step's own (the steps run one after another)
+
+    @property
+    def memory_bytes(self) -> float:
+        return self.series_bytes + self.plugin_bytes
 
     def add(self, other: dict) -> None:
         self.rows += list(other.get("rows", []))
@@ -41,7 +47,7 @@ class Estimate:
         self.warnings += list(other.get("warnings", []))
         self.notes += list(other.get("notes", []))
         self.wall_s += float(other.get("wall_s", 0.0))
-        self.memory_bytes = max(self.memory_bytes, float(other.get("memory_bytes", 0.0)))
+        self.plugin_bytes = max(self.plugin_bytes, float(other.get("memory_bytes", 0.0)))
 
     def table(self) -> str:
         w = max((len(k) for k, _ in self.rows), default=8)
@@ -141,7 +147,7 @@ def core_estimate(scene) -> Estimate:
                 est.warnings.append((f"structures.{i}", text))
             else:  # a structure standing in still water displaces it, as it should
                 est.notes.append(text)
-    est.memory_bytes = series
+    est.series_bytes = series
     return est
 
 
@@ -160,10 +166,11 @@ def plan_estimate(scene, plan, loaded, registry) -> Estimate:
         if snap > cap:
             est.problems.append(("requests.snapshots.interval", f"the {step.plugin} snapshots would take "
                                  f"{fmt_bytes(snap)} of disk, over the limit of {fmt_bytes(cap)}; raise the interval"))
-    ram = physical_memory()
+    ram = limit("TSUNAMICASE_MAX_MEMORY_BYTES", int(physical_memory()))
     if ram and est.memory_bytes > ram:
-        est.problems.append(("resolution.dp", f"the run needs about {fmt_bytes(est.memory_bytes)} of memory; this "
-                             f"machine has {fmt_bytes(ram)}: make resolution.dp larger or the domain smaller"))
+        est.problems.append(("resolution.dp", f"the run needs about {fmt_bytes(est.memory_bytes)} of memory, more "
+                             f"than the {fmt_bytes(ram)} this machine has: make resolution.dp larger or the domain "
+                             "smaller (an estimate; TSUNAMICASE_MAX_MEMORY_BYTES overrides the limit)"))
     if est.wall_s > 0:
         est.rows.append(("wall time", f"about {fmt_duration(est.wall_s)} on this machine class (2 cores)"))
     return est

@@ -11,7 +11,8 @@ CLI exits 2 with the reason and no traceback. What is refused:
 
 Allowed data folders: the case file's folder and everything under it, and each folder named in
 the environment variable ``TSUNAMICASE_DATA_PATH`` (separated like ``PATH``). The limits come from
-``TSUNAMICASE_MAX_CASE_BYTES`` and ``TSUNAMICASE_MAX_STL_BYTES`` when set.
+``TSUNAMICASE_MAX_CASE_BYTES``, ``TSUNAMICASE_MAX_STL_BYTES`` and ``TSUNAMICASE_MAX_DATA_BYTES`` when
+set.
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ from pathlib import Path
 
 MAX_CASE_BYTES = 1_000_000  # a case is a page of YAML; the largest shipped one is ~4 kB
 MAX_STL_BYTES = 1_000_000  # ~20,000 binary facets: far more than a building's surface needs
-MAX_DATA_BYTES = 50_000_000  # trajectories, load records, upstream results
+MAX_DATA_BYTES = 8_000_000_000  # trajectories, load records, upstream results (as large as a run writes)
 
 
 def limit(name: str, default: int) -> int:

@@ -106,7 +106,7 @@ class RunContext:
         return self.out_dir / "figures"
 
     def stop_requested(self) -> bool:
-        """True once Ctrl-C / SIGTERM arrived: finish the current output and return."""
+        """True once Ctrl-C / SIGTERM arrived: stop at the next step (keep what was computed) and return."""
         return self._stop.is_set()
 
     def request_stop(self) -> None:

@@ -155,7 +155,8 @@ class RunDir:
 def add_inundation(ds: xr.Dataset, ground, still_level: float) -> xr.Dataset:
     """``inundation_depth(time, gauge)`` from ``elevation`` (above still water): the water depth above
     the ground at each gauge, 0 where the gauge is dry (on land, where ``elevation`` reads the ground
-    above still water). Plugin-agnostic: every plugin's gauges report the surface the same way."""
+    above still water). Plugin-agnostic: every plugin's gauges report the surface the same way (a
+    cell-based plugin's to within its cell: its column starts at the lowest wet cell's face)."""
     if "elevation" not in ds or "gauge" not in ds["elevation"].dims:
         return ds
     ground = np.asarray(ground, float)

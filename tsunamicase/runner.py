@@ -120,13 +120,18 @@ def check_run(loaded: LoadedCase, only: str | None = None) -> tuple[Scene, Plan,
 
 
 PROGRESS_LOG_S = 60.0  # wall seconds between progress lines in the run's log
-#: what a run writes into its folder; a folder holding any of them is an earlier run's
-RUN_OUTPUTS = ("case.yaml", "plan.json", "log.txt", "*.nc", "checkpoint", "snapshots", "figures", "report.md",
-               "report.html")
+#: what a run writes into its folder besides <plugin>.nc; a folder holding case.yaml and plan.json is an
+#: earlier run's, and --overwrite removes these and the result files of the known plugins, nothing else
+RUN_OUTPUTS = ("case.yaml", "plan.json", "log.txt", "checkpoint", "snapshots", "figures", "report.md",
+               "report.html", "compare.csv", "compare.md")
 
 
-def _earlier_outputs(root: Path) -> list[Path]:
-    return sorted({p for pat in RUN_OUTPUTS for p in root.glob(pat)}) if root.is_dir() else []
+def _earlier_outputs(root: Path, plugins) -> list[Path]:
+    """The files of an earlier run in ``root`` ([] when it holds none: no case.yaml and plan.json)."""
+    if not (root / "case.yaml").is_file() or not (root / "plan.json").is_file():
+        return []
+    names = list(RUN_OUTPUTS) + [f"{p}.nc" for p in plugins]
+    return sorted(p for n in names if (p := root / n).exists())
 
 
 def _clear(paths: list[Path]) -> None:
@@ -140,12 +145,12 @@ def _clear(paths: list[Path]) -> None:
 def run_case(loaded: LoadedCase, out: Path | None = None, *, only: str | None = None, threads: int | None = None,
              resume: bool = False, overwrite: bool = False, quiet: bool = False,
              progress: bool = True) -> RunOutcome:
-    """Run the plan into ``out`` (default runs/<name>/). A folder holding an earlier run's files
-    (RUN_OUTPUTS) is refused unless ``resume`` (continue it) or ``overwrite`` (remove those files
-    first; nothing else in the folder is touched)."""
+    """Run the plan into ``out`` (default runs/<name>/). A folder holding an earlier run (its
+    case.yaml and plan.json) is refused unless ``resume`` (continue it) or ``overwrite`` (remove that
+    run's files, RUN_OUTPUTS and <plugin>.nc, first; nothing else in the folder is touched)."""
     scene, plan, _ = check_run(loaded, only)
     rd = RunDir(Path(out) if out is not None else Path("runs") / loaded.spec.name)
-    earlier = _earlier_outputs(rd.root)
+    earlier = _earlier_outputs(rd.root, discover())
     if resume:
         if not rd.case_yaml.is_file():
             raise CaseError([("--resume", f"no earlier run in {rd.root} to resume")])
@@ -221,6 +226,12 @@ def run_case(loaded: LoadedCase, out: Path | None = None, *, only: str | None = 
             try:
                 plugin = registry[step.plugin].load()
                 ds = plugin.run(scene, frozenset(step.effects), inputs, ctx)
+            except KeyboardInterrupt:  # a second Ctrl-C: the step is abandoned, what was flushed is kept
+                log.error("%s aborted by a second interrupt; kept: the last checkpoint and partial results, if "
+                          "any (--resume continues from the checkpoint)", step.plugin)
+                outcome.statuses[step.plugin] = STATUS_INTERRUPTED
+                outcome.messages[step.plugin] = "aborted at once by a second Ctrl-C"
+                break
             except PluginError as exc:
                 log.error("%s failed: %s", step.plugin, exc)
                 outcome.statuses[step.plugin] = "failed"

@@ -56,10 +56,15 @@ def summarize(datasets: dict, statuses: dict) -> list[str]:
         a = ds.attrs
         rows = [("status", f"{statuses.get(plugin, a.get('status', '?'))}"
                  + (f": {a['message']}" if a.get("message") else ""))]
-        total = a.get("wall_time_total_s", a.get("wall_time_s"))
-        if total is not None:
-            extra = f" (time loop {a['wall_time_s']:.1f} s)" if "wall_time_s" in a and total != a["wall_time_s"] else ""
+        total, loop = a.get("wall_time_total_s"), a.get("wall_time_s")
+        if total is not None and loop is not None and float(loop) > float(total):  # a resumed run
+            rows.append(("wall time", f"{float(total):.1f} s this session, set-up and compiling included (time "
+                         f"loop {float(loop):.1f} s over all sessions)"))
+        elif total is not None:
+            extra = f" (time loop {float(loop):.1f} s)" if loop is not None and total != loop else ""
             rows.append(("wall time", f"{float(total):.1f} s including set-up and compiling{extra}"))
+        elif loop is not None:
+            rows.append(("wall time", f"{float(loop):.1f} s"))
         if "n_particles" in a:
             rows.append(("particles", f"{a['n_particles']:,} ({a.get('n_fluid', 0):,} fluid, "
                          f"{a.get('n_boundary', 0):,} boundary)"))
