@@ -281,9 +281,10 @@ def case_references(run_dir: Path) -> list[Series]:
     return out
 
 
-def unmatched(reference: list[Series], cmp: "Comparison") -> list[Series]:
-    """The reference series that found no run series of the same kind and name."""
-    return [s for s in reference if not any(len(ss) > 1 and any(x is s for x in ss) for ss in cmp.series.values())]
+def unmatched(reference: list[Series], cmp: "Comparison", probes: list[str] | None = None) -> list[Series]:
+    """The reference series (those ``probes`` keeps) that found no run series of the same kind and name."""
+    kept = [s for s in reference if not probes or s.name in probes]
+    return [s for s in kept if not any(len(ss) > 1 and any(x is s for x in ss) for ss in cmp.series.values())]
 
 
 def dataset_table(ds, title: str):
@@ -345,8 +346,12 @@ def compare(run_dirs: list[Path], reference: list[Series] | None = None, probes:
         if probes and s.name not in probes:
             continue
         groups.setdefault((s.kind, s.name), []).append(s)
-    runs = {s.run for s in labelled}
-    common = {k: v for k, v in groups.items() if len({s.run for s in v}) > 1 or len(runs) == 1}
+    # a series is shown where two runs (or a run and a reference) have it; with a single run every
+    # series of that run is, the references beside the ones they match
+    refs = {id(s) for s in reference or []}
+    runs = {s.run for s in labelled if id(s) not in refs}
+    common = {k: v for k, v in groups.items()
+              if len({s.run for s in v}) > 1 or (len(runs) <= 1 and any(id(s) not in refs for s in v))}
     cmp = Comparison(st, series=common)
     for (kind, name), ss in common.items():
         units = next((s.units for s in ss if s.units), "")

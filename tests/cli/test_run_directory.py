@@ -89,6 +89,23 @@ def test_compare_sets_the_surge_front_beside_the_shipped_references(default_run)
     assert len(rows) == 3
 
 
+def test_compare_of_one_run_keeps_its_series_beside_the_references(tmp_path):
+    # the case's references join the comparison; the run's other series stay in it
+    out = tmp_path / "wall"
+    case = ROOT / "cases" / "dambreak_wall_2d.yaml"
+    ref = tmp_path / "front.csv"
+    ref.write_text("t,x\n0,1.2\n0.1,1.5\n")
+    sets = ["--set", "resolution.dp=0.04", "--set", "time.end=0.1", "--set",
+            f"references=[{{file: {ref}, kind: front_position}}]"]
+    assert runner.invoke(app, ["run", str(case), "--out", str(out), *sets, "-q"]).exit_code == 0
+    res = runner.invoke(app, ["compare", str(out), "--no-figures"])
+    assert res.exit_code == 0, res.output
+    for name in ("pressure P1", "pressure P2", "force tank.xmax", "front_position front (front.csv"):
+        assert name in res.output.replace("reference:", ""), (name, res.output)
+    res = runner.invoke(app, ["compare", str(out), "--no-figures", "--probe", "P1"])
+    assert res.exit_code == 0 and "pressure P1" in res.output, res.output
+
+
 def test_compare_refuses_a_reference_that_matches_nothing(default_run, tmp_path):
     out, _ = default_run
     ref = tmp_path / "ref.csv"

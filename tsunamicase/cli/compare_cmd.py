@@ -51,7 +51,7 @@ def compare(
         except ValueError:
             typer.echo(f"--rms-window: expected 'a,b' in seconds, got {rms_window!r}", err=True)
             raise typer.Exit(2)
-    ref = None
+    ref, from_case = None, False
     if reference is not None:
         if not reference.is_file():
             typer.echo(f"--reference: no file {reference}", err=True)
@@ -65,19 +65,21 @@ def compare(
     else:  # the records the case names (references:)
         try:
             ref = case_references(dirs[0]) or None
+            from_case = ref is not None
         except (OSError, ValueError, IndexError, KeyError) as exc:
             typer.echo(f"references: cannot read the case's reference records: {exc}", err=True)
             raise typer.Exit(2)
     st = Settings(cutoff_hz=cutoff if cutoff > 0 else None, threshold=threshold, impulse_window_s=impulse_window,
                   rms_window=window)
     cmp = run_compare(list(dirs), ref, list(probe) if probe else None, st)
-    missing = unmatched(ref or [], cmp)
-    if ref and len(missing) == len(ref):
+    kept = [s for s in ref or [] if not probe or s.name in probe]
+    missing = unmatched(ref or [], cmp, list(probe) if probe else None)
+    if kept and len(missing) == len(kept):
         have = sorted({f"{s.kind} {s.name}" for d in dirs for ds in run_datasets(d).values()
                        for s in dataset_series(ds, "")})
-        typer.echo(f"the reference's series ({', '.join(f'{s.kind} {s.name}' for s in ref)}) match none of the "
-                   f"runs' ({', '.join(have) or 'none'}): name the run's series with --ref-probe or --ref-kind",
-                   err=True)
+        how = ("the case's references.N.series and references.N.kind" if from_case else "--ref-probe or --ref-kind")
+        typer.echo(f"the reference's series ({', '.join(f'{s.kind} {s.name}' for s in kept)}) match none of the "
+                   f"runs' ({', '.join(have) or 'none'}): name the run's series with {how}", err=True)
         raise typer.Exit(1)
     if not cmp.rows:
         typer.echo("no common probes, surfaces or gauges to compare", err=True)
