@@ -9,7 +9,8 @@ a huge or a tiny value, or scales it by 1e-6 to 1e6. ``validate`` runs in-proces
 What is counted: tracebacks (an exception other than the CLI's exit), validate calls past 60 s,
 refusals that name no key, and, with ``--first-step``, accepted cases whose first SPH step fails
 (a case whose estimated memory exceeds ``--max-memory`` is counted as too large to step here, not
-run; validate's own estimate is what decides).
+run; validate's own estimate is what decides); a case without an SPH step (the FE cases) is run
+whole.
 Exit 1 when any traceback, slow validate or failed first step is found. Results: docs/robustness.md.
 """
 
@@ -86,7 +87,7 @@ def _alarm(signum, frame):
 
 
 def first_step(path: Path, max_memory: float) -> str:
-    """'ok', 'too large', 'no sph step' or the failure."""
+    """'ok' (the first SPH step), 'too large', 'ok other' (a plan without SPH, run whole) or the failure."""
     import numpy as np
 
     from tsunamicase.caseio import load_case
@@ -97,8 +98,12 @@ def first_step(path: Path, max_memory: float) -> str:
     loaded = load_case(path)
     scene, plan, _ = check_run(loaded)
     step = plan.step("sph")
-    if step is None:
-        return "no sph step"
+    if step is None:  # an FE-only case (modes, a pulse): its whole plan is seconds, run it
+        from tsunamicase.runner import run_case
+
+        with tempfile.TemporaryDirectory() as tmp:
+            out = run_case(loaded, Path(tmp) / "run", quiet=True, progress=False)
+        return "ok other" if out.exit_code == 0 else f"other plugin: {out.statuses} {out.messages}"
     est = discover()["sph"].estimate_run(scene, frozenset(step.effects), loaded.spec.solver.sph.model_dump())
     if float(est["memory_bytes"]) > max_memory or est["wall_s"] > 1e6:
         return "too large"
@@ -131,7 +136,7 @@ def main(argv=None) -> int:
     rng = random.Random(a.seed)
     bases = {p.name: yaml.safe_load(p.read_text()) for p in CASES}
     counts = {"accepted": 0, "refused": 0, "traceback": 0, "slow": 0, "unnamed": 0, "step ok": 0,
-              "step too large": 0, "step failed": 0, "no sph step": 0}
+              "step too large": 0, "step failed": 0, "fe run ok": 0}
     worst, worst_what, bad = 0.0, "", []
     signal.signal(signal.SIGALRM, _alarm)
     with tempfile.TemporaryDirectory() as tmp:
@@ -166,7 +171,7 @@ def main(argv=None) -> int:
                         r = first_step(p, a.max_memory)
                     except Exception as e:  # the point of the fuzz: any failure is reported
                         r = f"failed: {type(e).__name__}: {e}"
-                    key = {"ok": "step ok", "too large": "step too large", "no sph step": "no sph step"}.get(
+                    key = {"ok": "step ok", "too large": "step too large", "ok other": "fe run ok"}.get(
                         r, "step failed")
                     counts[key] += 1
                     if key == "step failed":

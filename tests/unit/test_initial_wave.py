@@ -83,3 +83,16 @@ def test_a_broken_or_misplaced_wave_is_refused(change, key):
 def test_a_cut_off_wave_warns():
     scene = scene_with(crest_x=0.5)
     assert any(k == "water.0.still.solitary.crest_x" and "cut off" in m for k, m in scene.warnings)
+
+
+def test_openfoam_refuses_the_initial_wave_naming_the_key():
+    from tsunamicase.registry import discover
+    from tsunamicase.runner import check_run
+
+    if not discover()["openfoam"].available:
+        pytest.skip("OpenFOAM is not installed here")
+    raw = yaml.safe_load(CASE)
+    raw["requests"]["crosscheck"] = ["openfoam"]
+    with pytest.raises(CaseError) as exc:
+        check_run(load_text(yaml.safe_dump(raw)))
+    assert "water.0.still.solitary" in str(exc.value) and "OpenFOAM" in str(exc.value)
