@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import typer
 
-from . import bench_cmd, case_cmds, compare_cmd, plugins_cmd, report_cmd
+from . import bench_cmd, case_cmds, compare_cmd, plugins_cmd, report_cmd, sweep_cmd
 
 # rich_markup_mode None: help texts are shown as written, so that units in brackets ("[s]") stay
 app = typer.Typer(help="Tsunami-like bores and storm waves on coastal structures: cases, plans, runs.",
@@ -31,6 +31,7 @@ plugins_cmd.register(app)
 bench_cmd.register(app)
 compare_cmd.register(app)
 report_cmd.register(app)
+sweep_cmd.register(app)
 
 
 def main() -> None:
