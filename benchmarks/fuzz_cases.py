@@ -126,6 +126,8 @@ def main(argv=None) -> int:
     ap.add_argument("--first-step", action="store_true", help="run the first SPH step of each accepted case")
     ap.add_argument("--max-memory", type=float, default=1.5e9, help="step only cases estimated under this [B]")
     ap.add_argument("--timeout", type=float, default=60.0)
+    ap.add_argument("--start", type=int, default=0, help="replay: make the first mutations but skip them")
+    ap.add_argument("--verbose", action="store_true", help="name each mutation before it runs")
     a = ap.parse_args(argv)
 
     from typer.testing import CliRunner
@@ -144,6 +146,10 @@ def main(argv=None) -> int:
         for i in range(a.n):
             name = rng.choice(sorted(bases))
             raw, what = mutate(bases[name], rng)
+            if i < a.start:
+                continue
+            if a.verbose:
+                print(f"#{i} {name} [{what}]", file=sys.stderr, flush=True)
             p = Path(tmp) / "cases" / name  # beside a copy of data/ so relative paths resolve as shipped
             p.parent.mkdir(exist_ok=True)
             p.write_text(yaml.safe_dump(raw, sort_keys=False))

@@ -36,6 +36,8 @@ class Estimate:
     wall_s: float = 0.0
     series_bytes: float = 0.0  # the sampled series, held in memory through a run
     plugin_bytes: float = 0.0  # the largest step's own (the steps run one after another)
+    memory_key: str = "resolution.dp"  # what the largest step says to change when memory runs short
+    memory_hint: str = "make resolution.dp larger or the domain smaller"
 
     @property
     def memory_bytes(self) -> float:
@@ -47,7 +49,11 @@ class Estimate:
         self.warnings += list(other.get("warnings", []))
         self.notes += list(other.get("notes", []))
         self.wall_s += float(other.get("wall_s", 0.0))
-        self.plugin_bytes = max(self.plugin_bytes, float(other.get("memory_bytes", 0.0)))
+        mem = float(other.get("memory_bytes", 0.0))
+        if mem > self.plugin_bytes:  # the largest step names what to change
+            self.plugin_bytes = mem
+            self.memory_key = other.get("memory_key", self.memory_key)
+            self.memory_hint = other.get("memory_hint", self.memory_hint)
 
     def table(self) -> str:
         w = max((len(k) for k, _ in self.rows), default=8)
@@ -168,9 +174,9 @@ def plan_estimate(scene, plan, loaded, registry) -> Estimate:
                                  f"{fmt_bytes(snap)} of disk, over the limit of {fmt_bytes(cap)}; raise the interval"))
     ram = limit("TSUNAMICASE_MAX_MEMORY_BYTES", int(physical_memory()))
     if ram and est.memory_bytes > ram:
-        est.problems.append(("resolution.dp", f"the run needs about {fmt_bytes(est.memory_bytes)} of memory, more "
-                             f"than the {fmt_bytes(ram)} this machine has: make resolution.dp larger or the domain "
-                             "smaller (an estimate; TSUNAMICASE_MAX_MEMORY_BYTES overrides the limit)"))
+        est.problems.append((est.memory_key, f"the run needs about {fmt_bytes(est.memory_bytes)} of memory, more "
+                             f"than the {fmt_bytes(ram)} this machine has: {est.memory_hint} (an estimate; "
+                             "TSUNAMICASE_MAX_MEMORY_BYTES overrides the limit)"))
     if est.wall_s > 0:
         est.rows.append(("wall time", f"about {fmt_duration(est.wall_s)} on this machine class (2 cores)"))
     return est
@@ -185,6 +191,8 @@ def physical_memory() -> float:
 
 
 def fmt_bytes(n: float) -> str:
+    if not math.isfinite(n):
+        return "an unbounded amount"
     for unit, f in (("TB", 1e12), ("GB", 1e9), ("MB", 1e6), ("kB", 1e3)):
         if n >= f:
             return f"{n / f:.3g} {unit}"

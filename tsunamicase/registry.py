@@ -23,8 +23,9 @@ The manifest's keys (see ``docs/extending.md``):
 * ``check`` ("module:function"): ``(scene, effects, options) -> [(key, message)]``, input the
   plugin cannot run, reported before anything is written;
 * ``estimate`` ("module:function"): ``(scene, effects, options) -> dict`` with ``rows`` ([(quantity,
-  value)]), ``wall_s``, ``memory_bytes``, ``snapshot_bytes``, ``problems`` and ``warnings`` ([(key,
-  message)]): what the plugin's run will cost and what it finds doubtful, for ``validate``
+  value)]), ``wall_s``, ``memory_bytes`` (with ``memory_key`` and ``memory_hint``: the key to change
+  when it exceeds the machine), ``snapshot_bytes``, ``problems`` and ``warnings`` ([(key, message)]):
+  what the plugin's run will cost and what it finds doubtful, for ``validate``
   (:mod:`tsunamicase.estimate`);
 * ``compare`` ("module:function"): ``(run_dir) -> [CompareTable]``, tables the plugin adds to
   ``tsunamicase compare`` from the files it wrote; ``compare_series = false``: its result file

@@ -7,6 +7,11 @@ too large exits 2 naming its key instead of failing the run later. Imports no nu
 
 from __future__ import annotations
 
+import math
+
+import numpy as np
+
+from tsunamicase.estimate import fmt_bytes
 from tsunamicase.files import data_file
 
 
@@ -63,9 +68,55 @@ def _sizes(obj, key):
     return out
 
 
+# memory of a run: the interpreter, and per shell element the assembly and the sparse factorisation
+# of the modal solve, whose fill-in grows faster than the element count. Measured (peak RSS) on plate B:
+# 1,444 elements 299 MB, 23,104 elements 1,096 MB (mesh 25 and 6.25 mm)
+BASE_BYTES, ELEMENT_BYTES, REF_ELEMENTS = 0.3e9, 35e3, 23104.0
+
+
+def _cells(x: float) -> float:
+    """Elements along a length of x element sizes (a float: a mistyped size may make it astronomical)."""
+    return float(math.ceil(x)) if x < 1e15 else float(x)
+
+
+def _elements(resp) -> float | None:
+    """Shell elements of the structural model from its geometry and mesh sizes (None: a mesh file)."""
+    h, m = resp.mesh.size, resp.mesh
+    g = getattr(resp, resp.model, None)
+    if resp.model == "plate":
+        return _cells(g.width / h) * _cells(g.height / h)
+    if resp.model == "stud_wall":
+        n = _cells(g.width / h) * _cells(g.height / h)
+        if m.loaded_size and m.loaded_below:  # the refined zone: finer rows below loaded_below
+            n += _cells(g.width / h) * _cells(min(m.loaded_below, g.height) / m.loaded_size)
+        return n * (2 if g.sheathing.sides == 2 else 1)
+    if resp.model == "house":
+        fine = m.loaded_size or h
+        walls = 2 * _cells(g.length / h) * _cells(g.height / h) + _cells(g.width / fine) * _cells(
+            g.height / fine) + _cells(g.width / h) * _cells(g.height / h)
+        return walls + (_cells(g.length / h) * _cells(g.width / h) if g.roof else 0)
+    return None
+
+
 def advise(scene, effects, options: dict) -> dict:
-    """The manifest's ``estimate``: warnings on doubtful material values, sizes and stud layouts."""
-    warns = []
+    """The manifest's ``estimate``: the model's size and memory, and warnings on doubtful material
+    values, sizes and stud layouts."""
+    warns, rows, memory, mem_key = [], [], 0.0, ""
+    for i, st in enumerate(scene.spec.structures):
+        resp = st.response
+        if resp is None:
+            continue
+        with np.errstate(all="ignore"):
+            try:
+                n = _elements(resp)
+            except (OverflowError, ValueError):
+                n = float("inf")
+        if n is None:
+            continue
+        mem = BASE_BYTES + ELEMENT_BYTES * n * max(1.0, n / REF_ELEMENTS) ** 0.5
+        if mem > memory:
+            memory, mem_key = mem, f"structures.{i}.response.mesh.size"
+        rows.append((f"{st.name}: elements", f"about {n:,.0f} shells, {fmt_bytes(mem)} of memory"))
     for i, st in enumerate(scene.spec.structures):
         resp = st.response
         if resp is None:
@@ -82,4 +133,7 @@ def advise(scene, effects, options: dict) -> dict:
             if studs is not None and width is not None and studs.spacing >= width:
                 warns.append((f"{key}.{resp.model}.studs.spacing", f"stud spacing {studs.spacing:g} m is not "
                               f"less than the wall width {width:g} m: the wall has no stud between its ends"))
-    return {"warnings": warns}
+    out = {"warnings": warns, "rows": rows, "memory_bytes": memory}
+    if mem_key:
+        out.update(memory_key=mem_key, memory_hint="make the mesh coarser or the structure smaller")
+    return out

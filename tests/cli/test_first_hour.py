@@ -233,3 +233,11 @@ def test_memory_limit_refuses_and_can_be_raised(monkeypatch):
     assert "TSUNAMICASE_MAX_MEMORY_BYTES" in res.output
     monkeypatch.setenv("TSUNAMICASE_MAX_MEMORY_BYTES", "1e12")
     assert invoke("validate", CASES / "dambreak_2d.yaml").exit_code == 0
+
+
+def test_structural_model_too_large_for_the_machine_is_refused():
+    # found by the fuzz: plate B 95 km high (a scaled height) meshed at 25 mm took the machine's memory
+    res = invoke("validate", CASES / "plate_b_modes.yaml", "--set", "structures.0.response.plate.height=95000")
+    refused(res, "structures.0.response.mesh.size")
+    res = invoke("validate", CASES / "plate_b_modes.yaml")
+    assert res.exit_code == 0 and "fem: plate_b: elements  about 1,444 shells" in res.output
