@@ -12,7 +12,7 @@ on Dask) and scores each metric of each point against a reference:
 A metric is ``kind:name:what`` (``pressure:P1:impulse``, ``force:tank.xmax:peak``,
 ``front_position:front:rms``, ``elevation:G1:peak_filtered``); ``what`` is one of :data:`WHAT`.
 ``rms`` is the RMS difference of the series from the reference's over their common span, relative to
-the reference's largest magnitude; the others are ``(value - reference) / |reference|``. Wall time is
+the reference's largest magnitude in that span; the others are ``(value - reference) / |reference|``. Wall time is
 reported with and without the first step (the kernels' compilation). The table (bench.csv, bench.md)
 and a log-log figure of |error| against wall time, one line per formulation and metric, go into the
 bench folder.
@@ -83,9 +83,9 @@ def score(s: Series | None, ref: Series | None, what: str, st: Settings) -> tupl
     if s is None or ref is None:
         return math.nan, math.nan, math.nan
     if what == "rms":
-        rv = ref.valid()
-        scale = float(np.nanmax(np.abs(rv.v))) if len(rv.v) else math.nan
-        sv = s.valid()
+        rv, sv = ref.valid(), s.valid()
+        span = (rv.t >= sv.t.min()) & (rv.t <= sv.t.max()) if len(sv.t) else np.zeros(len(rv.t), bool)
+        scale = float(np.nanmax(np.abs(rv.v[span]))) if span.any() else math.nan  # over the common span
         err = rms_difference(sv.t, sv.v, rv.t, rv.v)
         return err, math.nan, err / scale if scale else math.nan
     v, r = value_of(s, what, st), value_of(ref, what, st)
@@ -109,7 +109,7 @@ def bench(case: Path, grid: dict[str, list], metrics: list[str], *, out: Path | 
         spec["plugin"] = plugin
     spec_path.write_text(yaml.safe_dump(spec, sort_keys=False))
     ds = run_sweep(spec_path, base, scheduler=scheduler, workers=workers, threads=threads, say=say)
-    from .sweep import load_spec, points
+    from .sweep import _fmt, grid_label, load_spec, points
 
     spec, _ = load_spec(spec_path)
     pts = points(spec)
@@ -121,7 +121,7 @@ def bench(case: Path, grid: dict[str, list], metrics: list[str], *, out: Path | 
         runs[p.name] = dataset_series(read_dataset(res[0]), p.name) if res else []
     rows = []
     for p in pts:
-        form = ", ".join(f"{k.split('.')[-1]}={p.values[k]}" for k in others) or "as the case"
+        form = ", ".join(f"{grid_label(k)}={_fmt(p.values[k])}" for k in others) or "as the case"
         same = [q for q in pts if all(q.values[k] == p.values[k] for k in others)]
         finest = min(same, key=lambda q: q.values["resolution.dp"])
         sel = {d: i for d, i in zip(ds["status"].dims, p.index)}

@@ -10,6 +10,7 @@ A sweep file (YAML)::
     grid:                             # Cartesian product: one dimension per key
       resolution.dp: [0.02, 0.01]
       solver.sph.boundary: [dbc, mdbc]
+      aisle=domain.tank.min.1,domain.tank.max.1: [[-1.5, 1.5], [-2.5, 2.5]]   # keys changing together
     # points: [{resolution.dp: 0.02}, {resolution.dp: 0.01, solver.sph.cfl: 0.1}]   (instead of grid)
     plugin: sph                       # whose result file the metrics come from (default: the first)
 
@@ -80,7 +81,7 @@ class SweepSpec(Strict):
 @dataclass
 class Point:
     name: str
-    values: dict[str, Any]  # key path -> value
+    values: dict[str, Any]  # grid key (a path, or a compound "a,b") -> value
     index: tuple  # position in the grid (grid sweeps) or (i,) (explicit points)
     sets: list[str] = field(default_factory=list)
 
@@ -89,9 +90,14 @@ def _fmt(v) -> str:
     return yaml.safe_dump(v, default_flow_style=True).strip().removesuffix("...").strip()
 
 
+def grid_label(key: str) -> str:
+    """The short name of a grid key: a compound key's label, else the path's last part."""
+    return key.split("=", 1)[0].strip() if "=" in key else key.split(",")[0].split(".")[-1]
+
+
 def point_name(values: dict[str, Any]) -> str:
     """A folder name from the point's values: the last part of each key and its value."""
-    parts = [f"{k.split('.')[-1]}-{_fmt(v)}" for k, v in values.items()]
+    parts = [f"{grid_label(k)}-{_fmt(v) if '=' not in k else _fmt(v[0]) + '..' + _fmt(v[-1])}" for k, v in values.items()]
     return re.sub(r"[^A-Za-z0-9_.\-]+", "_", "_".join(parts)) or "base"
 
 
@@ -110,6 +116,23 @@ def load_spec(path: Path) -> tuple[SweepSpec, Path]:
     return spec, case
 
 
+def _expand(values: dict[str, Any]) -> dict[str, Any]:
+    """A compound grid key, "label=a.b,c.d" (keys that change together, e.g. both ends of the tank's
+    width; the label names the dimension and the points), takes a list of values, one per key path:
+    expand it into its paths."""
+    out = {}
+    for k, v in values.items():
+        paths = [p.strip() for p in k.split("=", 1)[-1].split(",")]
+        if len(paths) == 1:
+            out[k] = v
+        elif not isinstance(v, list) or len(v) != len(paths):
+            raise CaseError([(f"grid.{k}", f"a compound key of {len(paths)} paths takes lists of {len(paths)} values, "
+                              f"got {v!r}")])
+        else:
+            out.update(zip(paths, v))
+    return out
+
+
 def points(spec: SweepSpec) -> list[Point]:
     out = []
     if spec.grid:
@@ -124,7 +147,7 @@ def points(spec: SweepSpec) -> list[Point]:
     for p in out:
         if names.count(p.name) > 1:
             p.name = f"{p.name}_{p.index[0]:03d}" if not spec.grid else p.name
-        p.sets = list(spec.set) + [f"{k}={_fmt(v)}" for k, v in p.values.items()]
+        p.sets = list(spec.set) + [f"{k}={_fmt(v)}" for k, v in _expand(p.values).items()]
     return out
 
 
@@ -270,9 +293,9 @@ def gather(spec: SweepSpec, pts: list[Point], root: Path, results: dict[str, dic
     import xarray as xr
 
     if spec.grid:
-        dims = list(spec.grid)
-        coords = {k: [_fmt(v) if not isinstance(v, (int, float)) or isinstance(v, bool) else v for v in vals]
-                  for k, vals in spec.grid.items()}
+        dims = [k.split("=", 1)[0].strip() if "=" in k else k for k in spec.grid]
+        coords = {d: [_fmt(v) if not isinstance(v, (int, float)) or isinstance(v, bool) else v for v in vals]
+                  for d, vals in zip(dims, spec.grid.values())}
         shape = tuple(len(v) for v in spec.grid.values())
     else:
         dims, coords, shape = ["point"], {"point": [p.name for p in pts]}, (len(pts),)

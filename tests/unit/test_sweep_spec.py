@@ -37,3 +37,21 @@ def test_bad_sweep_files_name_the_key(tmp_path):
     with pytest.raises(CaseError) as exc:
         load_spec(p)
     assert "extra: unknown key" in str(exc.value)
+
+
+def test_compound_keys_change_together_under_their_label():
+    spec, _ = load_spec(ROOT / "cases" / "sweeps" / "cube_orientation.yaml")
+    pts = points(spec)
+    assert len(pts) == 18  # Table 5.2: yaw x H x aisle
+    p = pts[1]
+    assert p.name == "yaw_deg-0_height-0.1_aisle--2.5..2.5"
+    assert p.sets[-2:] == ["domain.tank.min.1=-2.5", "domain.tank.max.1=2.5"]
+
+
+def test_compound_key_needs_one_value_per_path(tmp_path):
+    p = tmp_path / "s.yaml"
+    p.write_text(f"name: s\ncase: {ROOT / 'cases' / 'dambreak_2d.yaml'}\ngrid: {{'w=a.b,c.d': [[1, 2, 3]]}}\n")
+    spec, _ = load_spec(p)
+    with pytest.raises(CaseError) as exc:
+        points(spec)
+    assert "grid.w=a.b,c.d" in str(exc.value)
