@@ -28,7 +28,7 @@ def check_input(scene, effects, options: dict) -> list[tuple[str, str]]:
             if why:
                 problems.append((key + ".load.path", why + _hint(resp.load.path)))
         if resp.model == "gmsh" and resp.gmsh is not None:
-            _, why = data_file(base, resp.gmsh.path, "gmsh mesh", confine=False)
+            _, why = data_file(base, resp.gmsh.path, "gmsh mesh")  # geometry: under the case folder
             if why:
                 problems.append((key + ".gmsh.path", why))
     return problems

@@ -127,6 +127,7 @@ class SPHRun:
         self.k = 0  # next output index
         self.wall_before = 0.0
         self.snap_k = 0
+        self.dt_start = None  # the first step's natural dt: the dt_floor guard's reference
 
     # ------------------------------------------------------------------ hooks
     def _move(self, t, state):
@@ -193,7 +194,8 @@ class SPHRun:
         p.parent.mkdir(parents=True, exist_ok=True)
         arrays = {"pos": state.pos, "vel": state.vel, "rho": state.rho, "mass": state.mass, "kind": state.kind,
                   "clock": np.array([state.t, state.step, np.nan if state.dt is None else state.dt, k, wall,
-                                     self.evaluator.particle_evaluations, self.snap_k, work, power_last])}
+                                     self.evaluator.particle_evaluations, self.snap_k, work, power_last,
+                                     np.nan if self.dt_start is None else self.dt_start])}
         arrays.update({f"extra__{n}": a for n, a in state.extra.items()})
         arrays.update({f"series__{n}": np.asarray(v) for n, v in series.items()})
         tmp = p.with_name(p.name + ".tmp.npz")
@@ -209,6 +211,8 @@ class SPHRun:
         t, step, dt, k, wall, pe, snap_k = clock[:7]
         # a checkpoint written before the energy budget (7 entries) resumes with the work at 0
         self.work, self.power_last = (float(clock[7]), float(clock[8])) if clock.size > 7 else (0.0, 0.0)
+        # the step the dt_floor guard compares with (a checkpoint before it was kept: the resumed run's first)
+        self.dt_start = float(clock[9]) if clock.size > 9 and math.isfinite(clock[9]) else None
         extra = {n[7:]: z[n] for n in z.files if n.startswith("extra__")}
         self.state = ParticleState(z["pos"], z["vel"], z["rho"], z["mass"], z["kind"], float(t), int(step),
                                    None if math.isnan(dt) else float(dt), extra)
@@ -235,7 +239,6 @@ class SPHRun:
         ctx.progress(self.state.t, scene.t_end, "compiling kernels (first run only: they are cached on disk)")
         log.info("sph: first step (compiles the kernels unless they are in the disk cache)")
         good = self._last_good()
-        dt_start = None
         first_step_s = None
         lands = self.integrator.lands_on_outputs
         status, message = STATUS_COMPLETED, ""
@@ -265,12 +268,12 @@ class SPHRun:
                 self._add_work(st, dt_prev=st.t - t_before)
             dtf, dtcv = self.integrator.last_dt_parts
             dt_nat = self.opts.cfl * min(dtf, dtcv)
-            if dt_start is None:
-                dt_start = dt_nat
-            elif dt_nat < self.opts.dt_floor * dt_start:
+            if self.dt_start is None:
+                self.dt_start = dt_nat
+            elif dt_nat < self.opts.dt_floor * self.dt_start:
                 status = STATUS_DIVERGED
                 message = (f"time step fell to {dt_nat:.3g} s, under {self.opts.dt_floor:g} of the starting "
-                           f"{dt_start:.3g} s, at t = {st.t:.6g} s (step {st.step})")
+                           f"{self.dt_start:.3g} s, at t = {st.t:.6g} s (step {st.step})")
                 break
             if st.t >= t_next - 1e-9 * (st.dt or 1.0):
                 self._sample()
