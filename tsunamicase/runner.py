@@ -1,11 +1,12 @@
 """Executes a plan: one plugin step after another, upstream results handed downstream.
 
-The run directory gets ``case.yaml`` (as resolved), ``plan.json``, one
-``<plugin>.nc`` per step and ``log.txt``. Ctrl-C / SIGTERM ask the running plugin
-to stop at its next output; it returns what it has with ``status=interrupted``,
-which is written like any result. Exit codes: 0 completed, 1 a run failed
-(diverged, interrupted, solver error), 2 bad input (raised before anything is
-written).
+The run directory gets ``case.yaml`` (as resolved), ``plan.json``, one ``<plugin>.nc`` per
+step, ``log.txt`` and ``figures/`` (:mod:`tsunamicase.figures`); every run ends with a summary
+(:mod:`tsunamicase.summary`) and every result file carries the run's metadata
+(:mod:`tsunamicase.metadata`). Ctrl-C / SIGTERM, acknowledged at once, ask the running plugin to
+stop at its next step; it returns what it has with ``status=interrupted``, which is written like
+any result (a second Ctrl-C abandons the step). Exit codes: 0 completed, 1 a run failed (diverged,
+interrupted, solver error), 2 bad input (raised before anything is written: :func:`check_run`).
 """
 
 from __future__ import annotations

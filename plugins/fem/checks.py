@@ -15,6 +15,42 @@ from tsunamicase.estimate import fmt_bytes
 from tsunamicase.files import data_file
 
 
+MAX_CHECKED_ELEMENTS = 2e5  # the check lays out meshes up to this size (a second at most)
+
+
+def _layout_problems(resp, key: str, base) -> list[tuple[str, str]]:
+    """What the mesh cannot take: a support selecting no node or naming no node set, a loaded face the
+    mesh does not have (found by laying the mesh out, as the run will; no assembly)."""
+    from .bcs import named_sets, select_nodes
+    from .layout import build_mesh, supports_of
+
+    try:
+        mesh, _, _, extra, _ = build_mesh(resp, base)
+    except (KeyError, ValueError, OSError) as exc:
+        return [(key, f"the structural model cannot be laid out: {exc}")]
+    sets = named_sets(mesh.nodes, extra)
+    out = []
+    for j, (where, _) in enumerate(supports_of(resp) if resp.supports else []):
+        if isinstance(where, list) and not where:
+            out.append((f"{key}.supports.{j}.where", "an empty list selects no node"))
+            continue
+        try:
+            if len(select_nodes(mesh.nodes, where, sets)) == 0:
+                out.append((f"{key}.supports.{j}.where", f"{where!r} selects no node of the mesh"))
+        except (KeyError, ValueError) as exc:
+            out.append((f"{key}.supports.{j}.where", str(exc).strip("'\"")))
+    ld = resp.load
+    if ld is not None and ld.source in ("pulse", "step", "design_code", "file"):
+        for j, f in enumerate(ld.fe_faces):
+            if f not in mesh.faces:
+                out.append((f"{key}.load.fe_faces.{j}", f"the FE model has no face '{f}' (faces: {mesh.faces})"))
+    if ld is not None:
+        for face, fe in ld.face_map.items():
+            if fe not in mesh.faces:
+                out.append((f"{key}.load.face_map.{face}", f"the FE model has no face '{fe}' (faces: {mesh.faces})"))
+    return out
+
+
 def check_input(scene, effects, options: dict) -> list[tuple[str, str]]:
     problems = []
     base = scene.case.base_dir
@@ -23,6 +59,13 @@ def check_input(scene, effects, options: dict) -> list[tuple[str, str]]:
         if resp is None:
             continue
         key = f"structures.{i}.response"
+        with np.errstate(all="ignore"):
+            try:
+                n = _elements(resp)
+            except (OverflowError, ValueError):
+                n = float("inf")
+        if n is not None and n <= MAX_CHECKED_ELEMENTS:  # (a gmsh mesh: its file is checked below)
+            problems += _layout_problems(resp, key, base)
         if resp.load is not None and resp.load.source == "file":
             _, why = data_file(base, resp.load.path, "load file", confine=False)
             if why:

@@ -241,3 +241,14 @@ def test_structural_model_too_large_for_the_machine_is_refused():
     refused(res, "structures.0.response.mesh.size")
     res = invoke("validate", CASES / "plate_b_modes.yaml")
     assert res.exit_code == 0 and "fem: plate_b: elements  about 1,444 shells" in res.output
+
+
+@pytest.mark.parametrize("change, key", [
+    ("structures.0.response.load.fe_faces=[x]", "structures.0.response.load.fe_faces.0"),
+    ("structures.0.response.supports.0.where=[]", "structures.0.response.supports.0.where"),
+    ("structures.0.response.supports.0.where=x", "structures.0.response.supports.0.where"),
+])
+def test_structural_model_the_mesh_cannot_take_is_refused(change, key):
+    # found by the fuzz: validate accepted them and the FE run failed (exit 1) on a face or node set
+    res = invoke("validate", CASES / "plate_b_pulse.yaml", "--set", change)
+    refused(res, key)
