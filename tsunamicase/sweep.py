@@ -37,6 +37,7 @@ import re
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -57,7 +58,8 @@ COST = {"n_particles": ("1", "particles (or cells, elements)"), "n_steps": ("1",
         "compile_time_s": ("s", "wall time of the first step, which holds the kernels' compilation"),
         "process_wall_s": ("s", "wall time of the point's process: start-up, imports and the run"),
         "peak_rss_bytes": ("B", "peak resident memory of the point's process")}
-POINT_RECORD = "sweep_point.json"  # what the sweep measured of the point's process (kept for reruns)
+POINT_RECORD = "sweep_point.json"
+_NETCDF_LOCK = threading.Lock()  # what the sweep measured of the point's process (kept for reruns)
 METRICS = {"arrival_s": "s", "peak": "", "t_peak_s": "s", "peak_filtered": "", "impulse": " s"}
 
 
@@ -160,7 +162,11 @@ def point_state(run_dir: Path) -> str:
 
     for plugin in steps:
         f = run_dir / f"{plugin}.nc"
-        if not f.is_file() or read_dataset(f).attrs.get("status") != "completed":
+        if not f.is_file():
+            return "partial"
+        with _NETCDF_LOCK:  # HDF5 is not thread-safe: the LocalCluster's threads read one at a time
+            status = read_dataset(f).attrs.get("status")
+        if status != "completed":
             return "partial"
     return "completed"
 
