@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from pydantic import BaseModel
 
 from tsunamicase.estimate import fmt_bytes
 from tsunamicase.files import data_file
@@ -106,7 +107,7 @@ def _sizes(obj, key):
         v = getattr(obj, name)
         if isinstance(v, float) and (f.description or "").rstrip().endswith("[m]"):
             out += _range(f"{key}.{name}", v, "size")
-        elif hasattr(v, "model_fields"):
+        elif isinstance(v, BaseModel):
             out += _sizes(v, f"{key}.{name}")
     return out
 
