@@ -89,6 +89,7 @@ def test_compare_sets_the_surge_front_beside_the_shipped_references(default_run)
     assert len(rows) == 3
 
 
+@pytest.mark.validation  # a run of its own configuration: 20 s of compiling on a fresh clone
 def test_compare_of_one_run_keeps_its_series_beside_the_references(tmp_path):
     # the case's references join the comparison; the run's other series stay in it
     out = tmp_path / "wall"
@@ -164,6 +165,7 @@ def test_resume_of_a_completed_run_keeps_it_and_without_checkpoint_says_so(tmp_p
     assert "no checkpoint" in (out / "log.txt").read_text()
 
 
+@pytest.mark.validation  # a subprocess run of its own configuration: 17 s on a fresh clone
 def test_ctrl_c_is_acknowledged_at_once_and_stops_within_a_step(tmp_path):
     out = tmp_path / "run"
     args = [sys.executable, "-m", "tsunamicase", "run", str(CASE), "--out", str(out), "-q",

@@ -39,7 +39,7 @@ def test_synthetic_dataset():
     assert out["inundation_depth"].attrs["units"] == "m"
 
 
-@pytest.mark.heavy(15)
+@pytest.mark.validation  # a scene of its own: 21 s of compiling on a fresh clone
 def test_sph_gauge_on_dry_land_reads_zero(tmp_path):
     out = run_case(load_text(CASE), tmp_path / "run", quiet=True, progress=False)
     assert out.exit_code == 0
