@@ -16,8 +16,9 @@ A sweep file (YAML)::
 
 Each point runs as ``tsunamicase run`` in a subprocess (so a crash or a kill of one point harms no
 other, and its peak memory is its own), into ``runs/<sweep>/<point>/``. A point whose results are
-complete is skipped on a rerun; one that was interrupted is resumed from its checkpoint; one that
-fails is recorded with its reason and the others go on. The cluster: a ``distributed.LocalCluster``
+complete is skipped on a rerun; one that was interrupted is resumed from its checkpoint; one whose
+case text changed since (the base case or the overrides) is run again; one that fails is recorded
+with its reason and the others go on. The cluster: a ``distributed.LocalCluster``
 sized to the machine (workers x threads per run <= cores), or an existing scheduler's address.
 
 The dataset (``sweep.nc``, with ``sweep.csv`` and ``sweep.md``): per point and measured series
@@ -171,10 +172,23 @@ def point_state(run_dir: Path) -> str:
     return "completed"
 
 
+def _stale(rd: Path, case: str, sets: list[str]) -> bool:
+    """True when the point's earlier run was of another case text (the base case or the sweep's
+    overrides changed since)."""
+    from .caseio import load_case
+
+    try:
+        return (rd / "case.yaml").read_text() != load_case(case, list(sets)).text
+    except (CaseError, OSError):
+        return False  # the run itself will say what is wrong
+
+
 def run_point(case: str, run_dir: str, sets: list[str], threads: int, only: str | None = None) -> dict:
     """Run one point as ``tsunamicase run`` in a subprocess (a Dask task). Returns what happened."""
     rd = Path(run_dir)
     state = point_state(rd)
+    if state != "new" and _stale(rd, case, sets):  # an earlier run of another case or other values: redo it
+        state = "stale"
     record = rd / POINT_RECORD
     if state == "completed":
         earlier = json.loads(record.read_text()) if record.is_file() else {}
@@ -187,6 +201,8 @@ def run_point(case: str, run_dir: str, sets: list[str], threads: int, only: str 
         cmd += ["--only", only]
     if state == "partial":
         cmd.append("--resume")
+    elif state == "stale":
+        cmd.append("--overwrite")
     t0 = time.perf_counter()
     rd.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryFile("w+") as err:

@@ -86,3 +86,14 @@ def test_bad_sweep_file_exits_2(tmp_path):
     spec = write_spec(tmp_path)  # neither grid nor points
     res = runner.invoke(app, ["sweep", str(spec)])
     assert res.exit_code == 2 and "grid" in res.output
+
+
+def test_a_point_whose_case_changed_is_run_again(tmp_path):
+    spec = write_spec(tmp_path, points=[{"solver.sph.cfl": 0.2}])
+    out = tmp_path / "out"
+    assert runner.invoke(app, ["sweep", str(spec), "--out", str(out), "--workers", "1"]).exit_code == 0
+    steps = read_dataset(out / "cfl-0.2" / "sph.nc").attrs["n_steps"]
+    changed = write_spec(tmp_path, points=[{"solver.sph.cfl": 0.2}], set=["time.end=0.1", "references=[]"])
+    res = runner.invoke(app, ["sweep", str(changed), "--out", str(out), "--workers", "1"])
+    assert res.exit_code == 0 and "skipped" not in res.output, res.output
+    assert read_dataset(out / "cfl-0.2" / "sph.nc").attrs["n_steps"] > steps  # 0.1 s now, not 0.05
