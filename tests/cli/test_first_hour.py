@@ -252,3 +252,8 @@ def test_structural_model_the_mesh_cannot_take_is_refused(change, key):
     # found by the fuzz: validate accepted them and the FE run failed (exit 1) on a face or node set
     res = invoke("validate", CASES / "plate_b_pulse.yaml", "--set", change)
     refused(res, key)
+
+
+def test_missing_reference_record_is_refused():
+    res = invoke("validate", CASES / "dambreak_2d.yaml", "--set", "references=[{file: nowhere.csv, kind: front_position}]")
+    refused(res, "references.0.file")
