@@ -29,7 +29,7 @@ import numpy as np
 import yaml
 
 from .caseio import CaseError
-from .compare import Series, Settings, dataset_series, lowpass, rms_difference, series_metrics
+from .compare import Series, Settings, dataset_series, rms_difference, series_metrics
 from .results import read_dataset
 
 WHAT = ("arrival", "peak", "peak_filtered", "impulse", "final", "rms")
@@ -73,9 +73,7 @@ def value_of(s: Series, what: str, st: Settings) -> float:
         return math.nan
     if what == "final":
         return float(sv.v[-1])
-    _, vf, _ = lowpass(sv.t, sv.v, st.cutoff_hz, st.order)
-    level = st.threshold * float(np.nanmax(vf)) if len(vf) else math.nan
-    return float(series_metrics(sv, level, st)[_KEY[what]])
+    return float(series_metrics(sv, None, st)[_KEY[what]])
 
 
 def score(s: Series | None, ref: Series | None, what: str, st: Settings) -> tuple[float, float, float]:

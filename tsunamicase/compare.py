@@ -186,9 +186,13 @@ def rms_difference(t: np.ndarray, v: np.ndarray, t_ref: np.ndarray, v_ref: np.nd
     return float(np.sqrt(np.mean(d * d)))
 
 
-def series_metrics(s: Series, level: float, st: Settings) -> dict:
+def series_metrics(s: Series, level: float | None, st: Settings) -> dict:
+    """Arrival, raw and filtered peak, its time and impulse of ``s``; arrival at ``level``, or with
+    None at the threshold fraction of the series' own filtered peak (a series without a reference)."""
     s = s.valid()
     tf, vf, filtered = lowpass(s.t, s.v, st.cutoff_hz, st.order)
+    if level is None:
+        level = st.threshold * float(np.nanmax(vf)) if len(vf) else math.nan
     arrival = first_crossing(tf, vf, level)
     k = int(np.argmax(s.v)) if len(s.v) else 0
     return {"arrival_s": arrival, "peak": float(s.v[k]) if len(s.v) else math.nan,

@@ -224,7 +224,7 @@ def run_point(case: str, run_dir: str, sets: list[str], threads: int, only: str 
 
 def point_metrics(run_dir: Path, plugin: str | None) -> tuple[dict, dict]:
     """({series: metrics}, cost) of a finished point, read from its result file."""
-    from .compare import Settings, dataset_series, lowpass, series_metrics
+    from .compare import Settings, dataset_series, series_metrics
     from .results import RunDir, read_dataset
 
     res = RunDir(run_dir).results()
@@ -238,9 +238,7 @@ def point_metrics(run_dir: Path, plugin: str | None) -> tuple[dict, dict]:
         sv = s.valid()
         if len(sv.t) < 2:
             continue
-        _, vf, _ = lowpass(sv.t, sv.v, st.cutoff_hz, st.order)
-        level = st.threshold * float(np.nanmax(vf)) if len(vf) else math.nan
-        out[f"{s.kind}:{s.name}"] = series_metrics(sv, level, st)
+        out[f"{s.kind}:{s.name}"] = series_metrics(sv, None, st)  # against its own filtered peak
     a = ds.attrs
     wall = float(a.get("wall_time_total_s", a.get("wall_time_s", math.nan)))
     first = float(a.get("first_step_s", 0.0))
