@@ -24,5 +24,7 @@ requests:
   force:
     - {structure: tank, faces: [xmax]}
   front: {axis: x}
+# filtered peaks and arrivals (compare, bench, sweep) after a 20 Hz zero-phase low-pass, declared here
+filter: {lowpass_hz: 20.0}
 solver:
   sph: {viscosity: {artificial: 0.01}, density_diffusion: 0.1, boundary: mdbc}

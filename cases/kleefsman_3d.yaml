@@ -45,5 +45,7 @@ requests:
     - {name: H2, x: 0.992, y: 0.5}
     - {name: H1, x: 1.488, y: 0.5}
     - {name: H4, x: 2.638, y: 0.5}
+# filtered peaks and arrivals (compare, bench, sweep) after a 20 Hz zero-phase low-pass, declared here
+filter: {lowpass_hz: 20.0}
 solver:
   sph: {viscosity: {artificial: 0.01}, density_diffusion: 0.1}

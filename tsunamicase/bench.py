@@ -29,7 +29,7 @@ import numpy as np
 import yaml
 
 from .caseio import CaseError
-from .compare import Series, Settings, dataset_series, rms_difference, series_metrics
+from .compare import Series, Settings, dataset_series, declared_settings, rms_difference, series_metrics
 from .results import read_dataset
 
 WHAT = ("arrival", "peak", "peak_filtered", "impulse", "final", "rms")
@@ -112,11 +112,12 @@ def bench(case: Path, grid: dict[str, list], metrics: list[str], *, out: Path | 
     spec, _ = load_spec(spec_path)
     pts = points(spec)
     others = [k for k in grid if k != "resolution.dp"]
-    st = Settings()
     runs = {}
     for p in pts:
         res = sorted((base / p.name).glob("*.nc"))
         runs[p.name] = dataset_series(read_dataset(res[0]), p.name) if res else []
+    done = [p for p in pts if runs[p.name]]
+    st = declared_settings(base / done[0].name) if done else Settings(cutoff_hz=None)  # the case's filter
     rows = []
     for p in pts:
         form = ", ".join(f"{grid_label(k)}={_fmt(p.values[k])}" for k in others) or "as the case"

@@ -7,10 +7,11 @@ surface, ``elevation`` per gauge) and for every run:
   ``threshold * (filtered peak of the first series)``: one absolute level for all
   runs, stated in the table (default 10 %);
 * **peak** -- the largest raw value over the record, and its time;
-* **filtered peak** -- the largest value after a 4th-order zero-phase Butterworth
-  low-pass filter (``scipy.signal.butter`` + ``filtfilt``, i.e. 8th order in
-  amplitude) at ``cutoff`` Hz, on the series resampled to a uniform step; raw impact
-  peaks do not converge with resolution, filtered peaks and impulses do;
+* **filtered peak** -- the largest value after a zero-phase Butterworth low-pass
+  filter (``scipy.signal.butter`` + ``filtfilt``, doubling its order, 4 by default) at
+  ``cutoff`` Hz, on the series resampled to a uniform step; raw impact peaks do not
+  converge with resolution, filtered peaks and impulses do. The filter is the one the
+  case declares (``filter:``, :func:`case_filter`), none if it declares none;
 * **impulse** -- the integral of the raw series over the first impact, the window
   ``[arrival, arrival + impulse_window]`` (default 0.5 s), trapezoidal;
 * **RMS difference** -- root mean square of ``series - first series`` over a window
@@ -39,35 +40,13 @@ from pathlib import Path
 
 import numpy as np
 
-KINDS = {"pressure": "probe", "force": "surface", "elevation": "gauge", "front_position": None}
+from .signals import (DEFAULT_CUTOFF_HZ, DEFAULT_IMPULSE_WINDOW_S, DEFAULT_THRESHOLD, Series,  # noqa: F401
+                      Settings, first_crossing, first_sample_above, integrate, lowpass, moving_mean,
+                      rms_difference, series_metrics, uniform)
+
+KINDS = {"pressure": "probe", "sensor_pressure": "sensor", "force": "surface", "elevation": "gauge",
+         "front_position": None}
 FRONT = "front"  # the name of the one surge-front series of a run
-DEFAULT_CUTOFF_HZ = 20.0
-DEFAULT_THRESHOLD = 0.1
-DEFAULT_IMPULSE_WINDOW_S = 0.5
-
-
-@dataclass
-class Series:
-    run: str
-    kind: str
-    name: str
-    t: np.ndarray
-    v: np.ndarray
-    units: str = ""
-
-    def valid(self) -> "Series":
-        m = np.isfinite(self.t) & np.isfinite(self.v)
-        o = np.argsort(self.t[m], kind="stable")
-        return Series(self.run, self.kind, self.name, self.t[m][o], self.v[m][o], self.units)
-
-
-@dataclass
-class Settings:
-    cutoff_hz: float | None = DEFAULT_CUTOFF_HZ
-    threshold: float = DEFAULT_THRESHOLD
-    impulse_window_s: float = DEFAULT_IMPULSE_WINDOW_S
-    rms_window: tuple[float, float] | None = None
-    order: int = 4
 
 
 @dataclass
@@ -97,110 +76,6 @@ class Comparison:
     tables: list = field(default_factory=list)  # CompareTable from the plugins' compare hooks
 
 
-# ------------------------------------------------------------------ metrics on one series
-def uniform(t: np.ndarray, v: np.ndarray, dt: float | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """The series linearly resampled to a uniform step (the median step unless given)."""
-    t, v = np.asarray(t, float), np.asarray(v, float)
-    if len(t) < 2:
-        return t, v
-    dt = dt or float(np.median(np.diff(t)))
-    if dt <= 0:
-        dt = (t[-1] - t[0]) / max(len(t) - 1, 1)
-    n = int(np.floor((t[-1] - t[0]) / dt + 1e-9)) + 1
-    tu = t[0] + dt * np.arange(n)
-    return tu, np.interp(tu, t, v)
-
-
-def lowpass(t: np.ndarray, v: np.ndarray, cutoff_hz: float | None, order: int = 4
-            ) -> tuple[np.ndarray, np.ndarray, bool]:
-    """Zero-phase Butterworth low-pass (filtfilt) on the uniformly resampled series.
-
-    Returns (t, filtered v, whether it was filtered): a series too short or sampled
-    too coarsely for the cutoff (Nyquist <= cutoff) is returned resampled, unfiltered.
-    """
-    from scipy.signal import butter, filtfilt
-
-    tu, vu = uniform(t, v)
-    if cutoff_hz is None or len(tu) < 3:
-        return tu, vu, False
-    fs = 1.0 / (tu[1] - tu[0])
-    wn = cutoff_hz / (0.5 * fs)
-    if wn >= 1.0:
-        return tu, vu, False
-    b, a = butter(order, wn)
-    padlen = 3 * max(len(a), len(b))
-    if len(vu) <= padlen:
-        return tu, vu, False
-    return tu, filtfilt(b, a, vu), True
-
-
-def first_crossing(t: np.ndarray, v: np.ndarray, level: float) -> float:
-    """First time v reaches level (linear between samples); nan if never."""
-    above = np.nonzero(v >= level)[0]
-    if len(above) == 0:
-        return math.nan
-    k = int(above[0])
-    if k == 0:
-        return float(t[0])
-    v0, v1 = v[k - 1], v[k]
-    f = (level - v0) / (v1 - v0) if v1 != v0 else 0.0
-    return float(t[k - 1] + f * (t[k] - t[k - 1]))
-
-
-def first_sample_above(t: np.ndarray, v: np.ndarray, level: float) -> float:
-    """Time of the first sample strictly above level (no interpolation); nan if none."""
-    above = np.nonzero(np.asarray(v) > level)[0]
-    return float(t[above[0]]) if above.size else math.nan
-
-
-def moving_mean(v: np.ndarray, n: int) -> np.ndarray:
-    """Centred running mean over n samples, same length (the first and last n/2 samples are averaged
-    with zeros beyond the record)."""
-    n = max(int(n), 1)
-    return np.convolve(v, np.ones(n) / n, mode="same")
-
-
-def integrate(t: np.ndarray, v: np.ndarray, a: float, b: float) -> float:
-    """Trapezoidal integral of the piecewise-linear series over [a, b] (clipped to the record)."""
-    if not (np.isfinite(a) and np.isfinite(b)) or len(t) < 2:
-        return math.nan
-    a, b = max(a, t[0]), min(b, t[-1])
-    if b <= a:
-        return 0.0
-    inner = (t > a) & (t < b)
-    tt = np.concatenate([[a], t[inner], [b]])
-    vv = np.concatenate([[np.interp(a, t, v)], v[inner], [np.interp(b, t, v)]])
-    return float(np.trapezoid(vv, tt))
-
-
-def rms_difference(t: np.ndarray, v: np.ndarray, t_ref: np.ndarray, v_ref: np.ndarray,
-                   window: tuple[float, float] | None = None) -> float:
-    a = max(t[0], t_ref[0])
-    b = min(t[-1], t_ref[-1])
-    if window is not None:
-        a, b = max(a, window[0]), min(b, window[1])
-    m = (t >= a) & (t <= b)
-    if b <= a or m.sum() == 0:
-        return math.nan
-    d = v[m] - np.interp(t[m], t_ref, v_ref)
-    return float(np.sqrt(np.mean(d * d)))
-
-
-def series_metrics(s: Series, level: float | None, st: Settings) -> dict:
-    """Arrival, raw and filtered peak, its time and impulse of ``s``; arrival at ``level``, or with
-    None at the threshold fraction of the series' own filtered peak (a series without a reference)."""
-    s = s.valid()
-    tf, vf, filtered = lowpass(s.t, s.v, st.cutoff_hz, st.order)
-    if level is None:
-        level = st.threshold * float(np.nanmax(vf)) if len(vf) else math.nan
-    arrival = first_crossing(tf, vf, level)
-    k = int(np.argmax(s.v)) if len(s.v) else 0
-    return {"arrival_s": arrival, "peak": float(s.v[k]) if len(s.v) else math.nan,
-            "t_peak_s": float(s.t[k]) if len(s.t) else math.nan,
-            "peak_filtered": float(vf.max()) if len(vf) else math.nan,
-            "impulse": integrate(s.t, s.v, arrival, arrival + st.impulse_window_s), "filtered": filtered}
-
-
 # ------------------------------------------------------------------ loading
 def _series_free(plugins) -> set[str]:
     return {n for n, p in plugins.items() if not p.compare_series}
@@ -226,7 +101,7 @@ def dataset_series(ds, run: str) -> list[Series]:
     for kind, dim in KINDS.items():
         if kind not in ds.data_vars or (dim is not None and dim not in ds[kind].dims):
             continue
-        t = ds["time"].values.astype(float)
+        t = ds[ds[kind].dims[0]].values.astype(float)  # time, or a sensor's own sensor_time
         units = ds[kind].attrs.get("units", "")
         if dim is None:
             out.append(Series(run, kind, FRONT, t, ds[kind].values.astype(float), units))
@@ -283,6 +158,27 @@ def case_references(run_dir: Path) -> list[Series]:
                               kind=ref.get("kind", "pressure"), label=ref.get("label"),
                               time_offset=ref.get("time_offset", 0.0))
     return out
+
+
+def case_filter(run_dir: Path) -> tuple[float | None, int, bool]:
+    """(cutoff [Hz] or None, order, whether the case declares it) of the low-pass filter the run's case
+    declares (``filter:``); a case that declares none is compared raw."""
+    import yaml
+
+    from .results import read_dataset
+
+    results = sorted(Path(run_dir).glob("*.nc"))
+    raw = yaml.safe_load(read_dataset(results[0]).attrs.get("case_yaml", "")) if results else None
+    f = (raw or {}).get("filter") if isinstance(raw, dict) else None
+    if not isinstance(f, dict):
+        return None, 4, False
+    return f.get("lowpass_hz"), int(f.get("order", 4)), True
+
+
+def declared_settings(run_dir: Path, **kw) -> Settings:
+    """compare's settings with the filter the run's case declares (none if it declares none)."""
+    cutoff, order, _ = case_filter(run_dir)
+    return Settings(cutoff_hz=cutoff, order=order, **kw)
 
 
 def unmatched(reference: list[Series], cmp: "Comparison", probes: list[str] | None = None) -> list[Series]:
@@ -388,8 +284,8 @@ def _fmt(v) -> str:
 
 
 def settings_text(st: Settings) -> list[str]:
-    filt = (f"4th-order zero-phase Butterworth low-pass (filtfilt) at {st.cutoff_hz:g} Hz"
-            if st.cutoff_hz else "no low-pass filter")
+    filt = (f"order-{st.order} zero-phase Butterworth low-pass (filtfilt) at {st.cutoff_hz:g} Hz"
+            if st.cutoff_hz else "no low-pass filter (the case declares none, filter.lowpass_hz, and no --cutoff)")
     rms = (f"[{st.rms_window[0]:g}, {st.rms_window[1]:g}] s" if st.rms_window
            else "the time span common to the run and the first series")
     return [f"arrival: first time the filtered series reaches {st.threshold:g} x the first series' filtered peak "

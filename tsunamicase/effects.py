@@ -6,8 +6,9 @@ structural response, a reference run). Plugins declare which effects they provid
 dependencies below and picks one provider per effect. A plugin may add effects of its own
 (its manifest's ``[effects."name"]``): :func:`vocabulary` is this list plus theirs.
 
-``term``: a physical term of the fluid model (a viscosity, a correction), which a fluid plugin
-may not have; the planner leaves such an effect out, with a note, instead of failing.
+``term``: a physical term of the fluid model (a viscosity, a correction) or a way of reading it (a
+sensor), which a fluid plugin may not have; the planner leaves such an effect out, with a note,
+instead of failing.
 """
 
 from __future__ import annotations
@@ -34,6 +35,8 @@ _LIST = [
     Effect("flow.tensile_correction", "Monaghan's artificial pressure against the tensile instability",
            ("flow.free_surface",), term=True),
     Effect("probe.pressure", "pressure at named points and on face panels", ("flow.free_surface",)),
+    Effect("probe.sensor", "pressure read as a transducer does: averaged over its face and over each sampling "
+           "interval", ("probe.pressure",), term=True),
     Effect("probe.elevation", "free-surface elevation at gauges", ("flow.free_surface",)),
     Effect("probe.velocity", "velocity at probes", ("flow.free_surface",)),
     Effect("probe.front", "surge-front position", ("flow.free_surface",)),

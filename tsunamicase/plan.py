@@ -82,6 +82,9 @@ def requested(spec, plugins: dict[str, PluginInfo] | None = None) -> list[tuple[
             out += info.effects_for(getattr(spec.solver, name, None), spec)
     if r.pressure:
         out.append(("probe.pressure", "requests.pressure"))
+    for i, pr in enumerate(r.pressure):
+        if getattr(pr, "sensor", None) is not None:
+            out.append(("probe.sensor", f"requests.pressure.{i}.sensor"))
     if r.elevation:
         out.append(("probe.elevation", "requests.elevation"))
     if r.velocity:

@@ -14,6 +14,7 @@ import numpy as np
 
 from .resolving import Resolving, inside, vec
 from .sections import plugin_requests
+from .sensors import SAG_SHARE, Sensors, face_layout
 from .structures import GeometryError, SceneStructure
 
 MAX_PANEL_PROBES = 1e6  # probes on one face; the shipped cases' largest face holds ~2,000
@@ -44,6 +45,8 @@ class ProbeSet:
         self.probes = PressureProbes(position=np.zeros((0, r.dim)), normal=np.zeros((0, r.dim)))
         self.pos, self.nrm, self.wts = [], [], []
         self.surfaces: dict[str, list[int]] = {}
+        self.sensors = Sensors(points=np.zeros((0, r.dim)), normals=np.zeros((0, r.dim)))
+        self._spts, self._snrm, self._sown, self._swts, self._sdia = [], [], [], [], []
 
     def add_panel(self, struct, face, spacing, key):
         label = f"{struct}.{face}"
@@ -81,15 +84,50 @@ class ProbeSet:
             self.wts.append(smp.weights[k])
         self.surfaces[label] = idx
 
-    def snap_normal(self, p):
-        """The normal of the face the point lies on (within 1e-6 of the domain scale), else zero."""
-        best, n = 1e-6 * max(1.0, float(np.abs(p).max())), np.zeros(self.r.dim)
+    def face_of(self, p):
+        """(label, face) of the face the point lies on (within 1e-6 of the domain scale), else None."""
+        best, out = 1e-6 * max(1.0, float(np.abs(p).max())), None
         for ss in self.by_name.values():
-            for f in ss.faces.values():
+            for fname, f in ss.faces.items():
                 d = float(f.distance(p[None])[0])
                 if d <= best:
-                    best, n = d, f.normal_at(p)
-        return n
+                    best, out = d, (f"{ss.name}.{fname}", f)
+        return out
+
+    def snap_normal(self, p):
+        """The normal of the face the point lies on, else zero."""
+        on = self.face_of(p)
+        return on[1].normal_at(p) if on is not None else np.zeros(self.r.dim)
+
+    def add_sensor(self, name, p, sensor, key):
+        """The point probe ``name`` read as a sensor too: its face's points on the face it lies on."""
+        on = self.face_of(p)
+        if on is None:
+            self.r.problems.append((key, f"a sensor sits on a wall or a structure's face; probe '{name}' at "
+                                    f"{p.tolist()} lies on none (put 'at' on the face)"))
+            return
+        label, face = on
+        pts, wts = face_layout(p, face.normal_at(p), sensor.diameter, self.r.dp)
+        off = face.distance(pts)
+        if off.max() > SAG_SHARE * sensor.diameter + 1e-6 * max(1.0, float(np.abs(p).max())):
+            self.r.problems.append((key + ".diameter", f"sensor '{name}' ({sensor.diameter:g} m across) reaches "
+                                    f"{off.max():.3g} m off the face '{label}' it sits on: past an edge or its end, "
+                                    "or on a face too curved for it"))
+            return
+        rates = {self.sensors.rate, float(sensor.rate)} - {None}
+        if len(rates) > 1:
+            self.r.problems.append((key + ".rate", f"all sensors of a case sample at one rate: {sensor.rate:g} Hz "
+                                    f"here, {self.sensors.rate:g} Hz before"))
+            return
+        ss = self.sensors
+        ss.rate = float(sensor.rate)
+        ss.names.append(name)
+        ss.probe.append(len(self.probes.names) - 1)
+        self._sdia.append(float(sensor.diameter))
+        self._spts.append(pts)
+        self._snrm.append(np.array([face.normal_at(q) for q in pts]))
+        self._sown.append(np.full(len(pts), len(ss.names) - 1))
+        self._swts.append(wts)
 
     def add_point(self, name, p):
         self.probes.names.append(name)
@@ -102,6 +140,11 @@ class ProbeSet:
         if self.pos:
             self.probes.position, self.probes.normal = np.array(self.pos), np.array(self.nrm)
             self.probes.weight = np.array(self.wts)
+        if self._spts:
+            ss = self.sensors
+            ss.points, ss.normals = np.concatenate(self._spts), np.concatenate(self._snrm)
+            ss.owner, ss.weight, ss.diameter = np.concatenate(self._sown), np.concatenate(self._swts), \
+                np.array(self._sdia)
         names = self.probes.names
         dup = {n for n in names if names.count(n) > 1}
         if dup:
@@ -127,6 +170,8 @@ def resolve_probes(r: Resolving, by_name) -> ProbeSet:
             r.problems.append((key + ".at", f"probe '{pr.name}' at {p.tolist()} lies outside the domain "
                                f"{lo.tolist()}..{hi.tolist()}"))
         ps.add_point(pr.name, p)
+        if getattr(pr, "sensor", None) is not None:
+            ps.add_sensor(pr.name, p, pr.sensor, key + ".sensor")
     for i, fr in enumerate(s.requests.force):
         for face in fr.faces:
             ps.add_panel(fr.structure, face, fr.spacing, f"requests.force.{i}")

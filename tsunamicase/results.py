@@ -23,6 +23,10 @@ VARIABLES: dict[str, tuple[tuple[str, ...], str, str]] = {
     "probe_normal": (("probe", "axis"), "1", "unit normal of the face at the probe, into the fluid"),
     "probe_tributary": (("probe",), "m2", "tributary area of a panel probe (m per metre of width in 2-D)"),
     "probe_surface": (("probe",), "1", "face the probe belongs to ('structure.face', empty for points)"),
+    "sensor_pressure": (("sensor_time", "sensor"), "Pa", "gauge pressure read by sensors: averaged over the "
+                        "sensor's face and over the sampling interval ending at each sample"),
+    "sensor_diameter": (("sensor",), "m", "diameter of the sensor's face (a segment across the wall in 2-D)"),
+    "sensor_position": (("sensor", "axis"), "m", "centre of the sensor's face"),
     "elevation": (("time", "gauge"), "m", "free-surface elevation above still water"),
     "inundation_depth": (("time", "gauge"), "m", "water depth above the local ground at the gauge, 0 when dry"),
     "gauge_ground": (("gauge",), "m", "elevation of the ground (bed) under the gauge"),

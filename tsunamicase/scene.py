@@ -19,6 +19,7 @@ from .caseio import CaseError, LoadedCase
 from .files import data_file
 from .probes import Gauges, PressureProbes, resolve_gauges, resolve_probes, resolve_velocity_probes
 from .resolving import MAX_CELLS_PER_AXIS, Resolving, inside, vec
+from .sensors import Sensors
 from .structures import GeometryError, SceneStructure, build_structure, tank_structure
 from .waves_check import check_wave
 
@@ -57,6 +58,7 @@ class Scene:
     initial_waves: dict = field(default_factory=dict)  # index into still_water -> waves.SolitaryProfile
     notes: list[str] = field(default_factory=list)  # what the resolved input implies (paddle stroke, ...)
     warnings: list[tuple[str, str]] = field(default_factory=list)
+    sensors: Sensors = field(default_factory=Sensors)  # the point probes also read as sensors (sensors.py)
 
     @property
     def spec(self):
@@ -289,7 +291,8 @@ def _resolve(case, problems, warns) -> Scene:
         water_blocks=blocks, still_water=still, wave=s.wave, structures=structures, tank=r.tank, probes=probes,
         gauges=gauges, vprobe_names=vnames, vprobe_position=vpos, surfaces=ps.surfaces, front_axis=front_axis,
         paddle_motion=motion, notes=notes, initial_waves={k: v for k, v in r.waves.items() if v is not None},
-        snapshot_interval=s.requests.snapshots.interval if s.requests.snapshots else None, case=case)
+        snapshot_interval=s.requests.snapshots.interval if s.requests.snapshots else None, case=case,
+        sensors=ps.sensors)
 
 
 def emit_warnings(scene: Scene) -> None:

@@ -187,6 +187,20 @@ class PointProbe(Strict):
     at: Vec = Field(..., description="position [m]; on a wall or structure face it measures that face")
 
 
+class Sensor(Strict):
+    """A pressure transducer: its face on the wall and its sampling rate (docs/sph.md, sensors)."""
+
+    diameter: PositiveFloat = Field(..., description="diameter of the sensor's face [m]: a disc on the face in "
+                                    "3-D, a segment across the wall in 2-D (Buchner's and Kleefsman's are ~0.009)")
+    rate: PositiveFloat = Field(..., description="sampling rate [Hz]; each sample is the face-averaged pressure "
+                                "averaged over the interval since the last (one rate for all the case's sensors)")
+
+
+class PressurePoint(PointProbe):
+    sensor: Sensor | None = Field(None, description="read as a sensor of this face and rate, besides the point "
+                                  "(the variable sensor_pressure, on its own time axis sensor_time)")
+
+
 class PanelSpec(Strict):
     structure: str = Field(..., description="structure name, or 'tank' for the tank walls")
     face: str = Field(..., description="face name (box: front/back/left/right/top; wall: front/back/top; "
@@ -227,7 +241,7 @@ def _reference_solver(name: str) -> str:
 
 
 class Requests(Strict):
-    pressure: list[Union[PointProbe, PanelProbe]] = Field(default_factory=list, description="pressure probes [Pa]")
+    pressure: list[Union[PressurePoint, PanelProbe]] = Field(default_factory=list, description="pressure probes [Pa]")
     elevation: list[Gauge] = Field(default_factory=list, description="free-surface gauges [m]")
     velocity: list[PointProbe] = Field(default_factory=list, description="velocity probes [m s-1]")
     force: list[ForceRequest] = Field(default_factory=list, description="forces on faces [N; N m-1 in 2-D]")
@@ -256,9 +270,9 @@ class ReferenceRecord(Strict):
 
     file: str = Field(..., description="CSV: a time column, then one column per series (header names), relative "
                       "to the case file")
-    kind: Literal["pressure", "force", "elevation", "front_position"] = Field(
-        "pressure", description="what the columns are: pressure at probes, face forces, gauge elevations or the "
-        "surge-front position")
+    kind: Literal["pressure", "sensor_pressure", "force", "elevation", "front_position"] = Field(
+        "pressure", description="what the columns are: pressure at probes or sensors, face forces, gauge elevations "
+        "or the surge-front position")
     series: str | None = Field(None, description="the probe, surface or gauge the file's single data column is "
                                "compared with (default: the column names; the front needs none)")
     time_scale: PositiveFloat = Field(1.0, description="seconds per unit of the file's time column (e.g. "
@@ -275,6 +289,15 @@ class ReferenceRecord(Strict):
         if v == 0:
             raise ValueError("must not be 0")
         return v
+
+
+class SignalFilter(Strict):
+    """The low-pass filter compare, bench and sweep apply for filtered peaks and arrivals: declared,
+    never implied (a case without one is compared raw unless --cutoff says otherwise)."""
+
+    lowpass_hz: PositiveFloat | None = Field(..., description="cutoff of a zero-phase Butterworth low-pass "
+                                             "(filtfilt) [Hz]; null: none")
+    order: int = Field(4, ge=1, le=8, description="the Butterworth filter's order (filtfilt doubles it)")
 
 
 class CaseSpec(Strict):
@@ -296,6 +319,8 @@ class CaseSpec(Strict):
                                            description="options per plugin (solver.<plugin>) and the fluid plugin")
     references: list[ReferenceRecord] = Field(default_factory=list, description="experiments or published "
                                               "records that compare and report set beside the run")
+    filter: SignalFilter | None = Field(None, description="the low-pass filter of the filtered peaks and arrivals "
+                                        "that compare, bench and sweep report beside the raw ones")
 
     @field_validator("requests", mode="before")
     @classmethod

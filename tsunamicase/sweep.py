@@ -224,7 +224,7 @@ def run_point(case: str, run_dir: str, sets: list[str], threads: int, only: str 
 
 def point_metrics(run_dir: Path, plugin: str | None) -> tuple[dict, dict]:
     """({series: metrics}, cost) of a finished point, read from its result file."""
-    from .compare import Settings, dataset_series, series_metrics
+    from .compare import dataset_series, declared_settings, series_metrics
     from .results import RunDir, read_dataset
 
     res = RunDir(run_dir).results()
@@ -232,7 +232,7 @@ def point_metrics(run_dir: Path, plugin: str | None) -> tuple[dict, dict]:
         return {}, {}
     name = plugin if plugin in res else next(iter(res))
     ds = read_dataset(res[name])
-    st = Settings()
+    st = declared_settings(run_dir)  # the filter the case declares, none if it declares none
     out = {}
     for s in dataset_series(ds, name):
         sv = s.valid()

@@ -23,6 +23,8 @@ class CaseInfo:
     probes: list[dict] = field(default_factory=list)  # per scene probe: name, samples [(fo, col, w)], z
     gauges: list[dict] = field(default_factory=list)  # per gauge: name, col, z_loc, still_level
     surfaces: list[dict] = field(default_factory=list)  # per surface label: how its force is formed
+    sensors: list[dict] = field(default_factory=list)  # per scene sensor: name, samples [(fo, col, w)] over its face
+    sensor_rate: float | None = None  # Hz
     front: dict | None = None  # surge-front sampling: axis, along (per column), start
     n_cells: int = 0
     wave: dict | None = None  # the inlet wave: patch, x, kind, model (and why), height, period, depth

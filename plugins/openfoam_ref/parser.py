@@ -30,6 +30,7 @@ import numpy as np
 import xarray as xr
 
 from tsunamicase.results import variable
+from tsunamicase.sensors import SensorRecorder
 
 from .caseinfo import CaseInfo
 
@@ -179,6 +180,28 @@ def parse_case(case_dir: Path, info: CaseInfo | None = None, *, status: str = "c
         data_vars["probe_sampled_position"] = xr.Variable(
             ("probe", "axis"), sampled[:, [0, 2]] if dim == 2 else sampled,
             {"units": "m", "long_name": "weighted centre of the mesh faces/cells sampled for the probe"})
+
+    if info.sensors:  # the face average at every step, averaged over each sampling interval
+        t, _ = series(info.sensors[0]["samples"][0][0], "p")
+        face = np.zeros((len(t), len(info.sensors)))
+        for k, sn in enumerate(info.sensors):
+            for (fo, col, w), loc in zip(sn["samples"], sn["sampled"]):
+                ts, v = series(fo, "p")
+                face[:, k] += w * np.interp(t, ts, v[:, col] + info.rho_air * info.g * float(loc[2]))
+        rec, samples = SensorRecorder(len(info.sensors), info.sensor_rate), []
+        if len(t) and t[0] > 0.0:  # the series start after the first step: the state at t = 0 is at rest
+            samples += rec.add(0.0, face[0])
+        for i in range(len(t)):
+            samples += rec.add(float(t[i]), face[i])
+        coords["sensor"] = ("sensor", [sn["name"] for sn in info.sensors])
+        coords["sensor_time"] = ("sensor_time", np.array([a for a, _ in samples]),
+                                 {"units": "s", "long_name": "time of the sensors' samples"})
+        data_vars["sensor_pressure"] = variable("sensor_pressure", np.array([b for _, b in samples])
+                                                .reshape(-1, len(info.sensors)), dim, sampling_rate_hz=info.sensor_rate)
+        data_vars["sensor_diameter"] = variable("sensor_diameter", np.array([sn["diameter"] for sn in info.sensors]),
+                                                dim)
+        pos = np.array([sn["position"] for sn in info.sensors])
+        data_vars["sensor_position"] = variable("sensor_position", pos[:, [0, 2]] if dim == 2 else pos, dim)
 
     # elevation
     if info.gauges:

@@ -115,39 +115,61 @@ def _sample_plan(scene, pm: M.PolyMesh, info: CaseInfo):
             probes.append({"name": name, "samples": [["interior", len(interior) - 1, 1.0]], "z": float(pf[2]),
                            "position": pf.tolist(), "sampled": [pf.tolist()], **meta})
             continue
-        patch = None
-        if label:
-            struct, face = label.split(".", 1)
-            cand = M.patch_name(struct, face) if struct != "tank" else f"tank_{face}"
-            if cand in geo and len(geo[cand][0]):
-                patch = cand
-        if patch is None:  # nearest wall face of any wall patch
-            best = np.inf
-            for n_, (c, _) in geo.items():
-                if len(c) == 0:
-                    continue
-                d = np.linalg.norm(c - pf, axis=1).min()
-                if d < best:
-                    best, patch = d, n_
-        cen, S = geo[patch]
-        if dim == 2:
-            picks = _bracket_2d(M.from_foam(cen, 2), p, nrm, info.h)
-        else:
-            picks = _bracket_3d(cen, pf, nrm, info.h)
-        locs = per_patch.setdefault(patch, [])
-        samples, sampled = [], []
-        for j, w in picks:
-            loc = cen[j].tolist()
-            if loc in locs:
-                col = locs.index(loc)
-            else:
-                locs.append(loc)
-                col = len(locs) - 1
-            samples.append([f"pressure_{patch}", col, w])
-            sampled.append(loc)
+        samples, sampled, patch = _wall_samples(p, nrm, label, geo, per_patch, info.h, dim)
         probes.append({"name": name, "samples": samples, "z": float(pf[2]), "position": pf.tolist(),
                        "sampled": sampled, "patch": patch, **meta})
+    sensors = []
+    ss = scene.sensors
+    for k, name in enumerate(ss.names):  # each face point sampled as its probe is, weighted by its area
+        i = ss.probe[k]
+        samples, sampled = [], []
+        for j in np.flatnonzero(ss.owner == k):
+            smp, loc, _ = _wall_samples(ss.points[j], ss.normals[j], scene.probes.surface[i], geo, per_patch,
+                                        info.h, dim)
+            samples += [[fo, col, w * float(ss.weight[j])] for fo, col, w in smp]
+            sampled += loc
+        sensors.append({"name": name, "samples": samples, "sampled": sampled,
+                        "position": M.to_foam(scene.probes.position[i], dim)[0].tolist(),
+                        "diameter": float(ss.diameter[k])})
+    info.sensors, info.sensor_rate = sensors, ss.rate
     return per_patch, interior, probes, geo
+
+
+def _wall_samples(p, nrm, label, geo, per_patch, h, dim):
+    """(samples [[fo, column, weight]], sampled locations, patch) of a point on a wall: the patch faces
+    around it (the face's own patch where the probe names one, else the nearest wall patch)."""
+    pf = M.to_foam(p, dim)[0]
+    patch = None
+    if label:
+        struct, face = label.split(".", 1)
+        cand = M.patch_name(struct, face) if struct != "tank" else f"tank_{face}"
+        if cand in geo and len(geo[cand][0]):
+            patch = cand
+    if patch is None:  # nearest wall face of any wall patch
+        best = np.inf
+        for n_, (c, _) in geo.items():
+            if len(c) == 0:
+                continue
+            d = np.linalg.norm(c - pf, axis=1).min()
+            if d < best:
+                best, patch = d, n_
+    cen, S = geo[patch]
+    if dim == 2:
+        picks = _bracket_2d(M.from_foam(cen, 2), p, nrm, h)
+    else:
+        picks = _bracket_3d(cen, pf, nrm, h)
+    locs = per_patch.setdefault(patch, [])
+    samples, sampled = [], []
+    for j, w in picks:
+        loc = cen[j].tolist()
+        if loc in locs:
+            col = locs.index(loc)
+        else:
+            locs.append(loc)
+            col = len(locs) - 1
+        samples.append([f"pressure_{patch}", col, w])
+        sampled.append(loc)
+    return samples, sampled, patch
 
 
 def _cell_weights(grid: M.Grid, p: np.ndarray, active) -> list[tuple[list[float], float]]:

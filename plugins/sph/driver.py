@@ -26,6 +26,7 @@ import numba
 import numpy as np
 
 from tsunamicase.plugin_api import STATUS_COMPLETED, STATUS_DIVERGED, STATUS_INTERRUPTED
+from tsunamicase.sensors import SensorRecorder
 from tsunamicase.vtk_series import write_pvd
 
 from .boundaries import make_boundary
@@ -115,6 +116,7 @@ class SPHRun:
         offset = o.probe_offset if o.probe_offset is not None else self.h / dp
         self.probe_offset = offset
         self.measure = Measurements(scene, effects, self.grid, self.h, o.kernel, offset, o.probe_wet_threshold)
+        self.recorder = SensorRecorder(self.measure.n_sensor, scene.sensors.rate) if self.measure.n_sensor else None
         n_out = int(math.floor(scene.t_end / scene.output_interval + 1e-9))
         self.times = np.arange(n_out + 1) * scene.output_interval
         self.rho_lo = scene.rho0 * (1.0 - o.density_guard)
@@ -167,6 +169,16 @@ class SPHRun:
                 self.snap_k += 1
         self.k += 1
 
+    def _read_sensors(self):
+        """The sensors' face averages now, into their recorder (after every step: sensor.py)."""
+        st = self.state
+        cells = self.evaluator.neighbours(st)
+        press = np.empty_like(st.rho)
+        self.evaluator.pressure_all(st.rho, press)
+        for t, v in self.recorder.add(st.t, self.measure.sensors(st, press, cells)):
+            self.series.setdefault("sensor_time", []).append(np.array(t))
+            self.series.setdefault("sensor_pressure", []).append(v)
+
     def dataset(self, status: str, message: str = "", wall: float = 0.0):
         st = self.state
         attrs = {
@@ -187,8 +199,8 @@ class SPHRun:
     def _ckpt_path(self) -> Path:
         return self.ctx.checkpoint_dir / CHECKPOINT
 
-    def save_checkpoint(self, state: ParticleState, k: int, series: dict, wall: float, work=None):
-        """``work``: (work, last power) at ``state`` (default: the run's now)."""
+    def save_checkpoint(self, state: ParticleState, k: int, series: dict, wall: float, work=None, sensor=None):
+        """``work``: (work, last power) at ``state``, ``sensor`` its sensors' recorder (default: the run's now)."""
         work, power_last = work if work is not None else (self.work, self.power_last)
         p = self._ckpt_path()
         p.parent.mkdir(parents=True, exist_ok=True)
@@ -198,6 +210,8 @@ class SPHRun:
                                      np.nan if self.dt_start is None else self.dt_start])}
         arrays.update({f"extra__{n}": a for n, a in state.extra.items()})
         arrays.update({f"series__{n}": np.asarray(v) for n, v in series.items()})
+        if self.recorder is not None:
+            arrays["sensor_state"] = sensor if sensor is not None else self.recorder.state()
         tmp = p.with_name(p.name + ".tmp.npz")
         np.savez(tmp, **arrays)
         os.replace(tmp, p)
@@ -217,6 +231,8 @@ class SPHRun:
         self.state = ParticleState(z["pos"], z["vel"], z["rho"], z["mass"], z["kind"], float(t), int(step),
                                    None if math.isnan(dt) else float(dt), extra)
         self.series = {n[8:]: list(z[n]) for n in z.files if n.startswith("series__")}
+        if self.recorder is not None and "sensor_state" in z.files:
+            self.recorder.restore(z["sensor_state"])
         self.k, self.wall_before, self.snap_k = int(k), float(wall), int(snap_k)
         self.evaluator.particle_evaluations = int(pe)
         return True
@@ -234,6 +250,8 @@ class SPHRun:
                  self.c0, f", resumed at t = {self.state.t:.6g} s" if resumed else "")
         if not resumed:
             self._sample()
+            if self.recorder is not None:
+                self._read_sensors()
         t0 = time.perf_counter()
         next_ckpt = t0 + min(FIRST_CHECKPOINT_S, scene.checkpoint_wall_interval)
         ctx.progress(self.state.t, scene.t_end, "compiling kernels (first run only: they are cached on disk)")
@@ -266,6 +284,8 @@ class SPHRun:
                 break
             if self.power is not None:
                 self._add_work(st, dt_prev=st.t - t_before)
+            if self.recorder is not None:
+                self._read_sensors()
             dtf, dtcv = self.integrator.last_dt_parts
             dt_nat = self.opts.cfl * min(dtf, dtcv)
             if self.dt_start is None:
@@ -292,8 +312,8 @@ class SPHRun:
         self.first_step_s = first_step_s or 0.0
         if status == STATUS_DIVERGED:
             log.error("sph diverged: %s", message)
-            gstate, gk, gseries, gwork = good
-            self.save_checkpoint(gstate, gk, gseries, wall, gwork)
+            gstate, gk, gseries, gwork, gsensor = good
+            self.save_checkpoint(gstate, gk, gseries, wall, gwork, gsensor)
             self.series = gseries
         elif status == STATUS_INTERRUPTED:
             self.save_checkpoint(self.state, self.k, self.series, wall)
@@ -302,9 +322,9 @@ class SPHRun:
         return self.dataset(status, message, wall)
 
     def _last_good(self):
-        """What a diverging run falls back to: the state, output index, series and work now."""
+        """What a diverging run falls back to: the state, output index, series, work and sensors now."""
         return (self.state.copy(), self.k, {k: list(v) for k, v in self.series.items()},
-                (self.work, self.power_last))
+                (self.work, self.power_last), self.recorder.state() if self.recorder is not None else None)
 
     def _after_output(self, _):
         self._sample()

@@ -46,15 +46,19 @@ class Measurements:
         self.dim = scene.dim
         want_p = bool({"probe.pressure", "load.surface_pressure", "load.surface_force"} & effects)
         self.n_probe = len(scene.probes.names) if want_p else 0
+        self.n_sensor = len(scene.sensors) if "probe.sensor" in effects else 0
         self.n_vprobe = len(scene.vprobe_names) if "probe.velocity" in effects else 0
         self.n_gauge = len(scene.gauges.names) if "probe.elevation" in effects else 0
         self.front = "probe.front" in effects and scene.front_axis is not None
         self.want_force = "load.surface_force" in effects and bool(scene.surfaces)
         self.sample = self.elev = None
-        if self.n_probe or self.n_vprobe or self.n_gauge:
+        if self.n_probe or self.n_vprobe or self.n_gauge or self.n_sensor:
             self.sample, _, self.elev = make_interpolator(scene.dim, kernel_kind, h, grid.periodic_axis, grid.period)
         pr = scene.probes
         self.points = (pr.position + probe_offset * scene.dp * pr.normal) if self.n_probe else np.zeros((0, self.dim))
+        # a sensor's face points sample where the face probes do: probe_offset dp into the fluid
+        self.sensor_points = np.ascontiguousarray(scene.sensors.points + probe_offset * scene.dp
+                                                  * scene.sensors.normals) if self.n_sensor else np.zeros((0, self.dim))
         self.front_sign = 1.0
         if self.front:
             ax = scene.front_axis
@@ -76,6 +80,12 @@ class Measurements:
         self.sample(pts, state.pos, state.vel, state.rho, press, state.mass, state.kind, cells.cell_start,
                     cells.cell_end, g.lo, g.inv_cell, g.ncell, self.kc_limit, OPEN_SHARE_MIN, p, v, ks, solid)
         return p, v
+
+    def sensors(self, state, press, cells) -> np.ndarray:
+        """Each sensor's pressure averaged over its face (S,), its dry points reading 0."""
+        ss = self.scene.sensors
+        p, _ = self._sample_wet(self.sensor_points, state, press, cells)
+        return np.bincount(ss.owner, weights=p * ss.weight, minlength=self.n_sensor)
 
     def __call__(self, state, press, cells, tank_lo, tank_hi) -> dict[str, np.ndarray]:
         out: dict[str, np.ndarray] = {}

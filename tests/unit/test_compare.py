@@ -179,3 +179,31 @@ def test_first_sample_above_and_moving_mean():
     np.testing.assert_allclose(m[1:-1], [(v[k - 1] + v[k] + v[k + 1]) / 3 for k in range(1, 5)])
     assert m[0] == pytest.approx((v[0] + v[1]) / 3)                 # zeros beyond the record
     np.testing.assert_array_equal(C.moving_mean(v, 0), v)           # a window under one sample: the series
+
+
+def test_the_filter_is_the_cases_and_never_implied(tmp_path):
+    # a noisy impact: the filtered peak is the declared filter's, and without one it is the raw peak
+    from tsunamicase.cli import app
+
+    t = np.arange(0, 3, 0.0025)
+    p = ramp(t - 0.5) + 40.0 * np.sin(2 * np.pi * 150.0 * t) * (t > 0.5)
+    for name, case in (("declared", "filter: {lowpass_hz: 20.0}\n"), ("silent", "")):
+        ds = xr.Dataset({"pressure": variable("pressure", p[:, None], 2)}, coords={"time": t, "probe": ["P1"]},
+                        attrs={"plugin": "sph", "status": "completed", "case_yaml": "name: x\n" + case})
+        d = tmp_path / name
+        d.mkdir()
+        write_dataset(ds, d / "sph.nc")
+    assert C.case_filter(tmp_path / "declared")[:2] == (20.0, 4)
+    assert C.case_filter(tmp_path / "silent") == (None, 4, False)
+    for name, filtered in (("declared", True), ("silent", False)):
+        res = CliRunner().invoke(app, ["compare", str(tmp_path / name), "--no-figures"])
+        assert res.exit_code == 0, res.output
+        row = C.compare([tmp_path / name], settings=C.declared_settings(tmp_path / name)).rows[0]
+        assert row.filtered is filtered
+        if filtered:
+            assert "Butterworth" in res.output and row.peak_filtered < row.peak - 20.0
+        else:
+            assert "no low-pass filter" in res.output and row.peak_filtered == pytest.approx(row.peak, rel=1e-9)
+    # --cutoff overrides what the case declares
+    res = CliRunner().invoke(app, ["compare", str(tmp_path / "silent"), "--no-figures", "--cutoff", "20"])
+    assert res.exit_code == 0 and "Butterworth" in res.output

@@ -18,11 +18,14 @@ def compare(
                                       "(Buchner: rho g H = 5886 Pa)"),
     ref_probe: Optional[str] = typer.Option(None, "--ref-probe", help="probe the reference's single data "
                                             "column is compared with (default: match column names)"),
-    ref_kind: str = typer.Option("pressure", "--ref-kind", help="pressure, force, elevation or front_position"),
+    ref_kind: str = typer.Option("pressure", "--ref-kind", help="pressure, sensor_pressure, force, elevation or "
+                                 "front_position"),
     time_offset: float = typer.Option(0.0, "--time-offset", help="added to the reference's scaled time [s]"),
     probe: Optional[list[str]] = typer.Option(None, "--probe", help="compare only these probes/surfaces/gauges; "
                                               "repeatable"),
-    cutoff: float = typer.Option(20.0, "--cutoff", help="low-pass cutoff for the filtered peak [Hz]; 0: none"),
+    cutoff: Optional[float] = typer.Option(None, "--cutoff", help="low-pass cutoff for the filtered peaks and "
+                                           "arrivals [Hz]; default: the case's filter.lowpass_hz (none if it "
+                                           "declares none); 0: none"),
     threshold: float = typer.Option(0.1, "--threshold", help="arrival threshold as a fraction of the first "
                                     "series' filtered peak"),
     impulse_window: float = typer.Option(0.5, "--impulse-window", help="impulse over [arrival, arrival + this] [s]"),
@@ -32,8 +35,8 @@ def compare(
 ) -> None:
     """For each common probe: arrival, peak, filtered peak, impulse and RMS difference; a table on stdout,
     compare.csv and compare.md in the first run directory, overlay figures in its figures/."""
-    from ..compare import (KINDS, Settings, case_references, dataset_series, read_reference, run_datasets,
-                           table_text, unmatched, write_outputs)
+    from ..compare import (KINDS, Settings, case_filter, case_references, dataset_series, read_reference,
+                           run_datasets, table_text, unmatched, write_outputs)
     from ..compare import compare as run_compare
 
     for d in dirs:
@@ -69,8 +72,15 @@ def compare(
         except (OSError, ValueError, IndexError, KeyError) as exc:
             typer.echo(f"references: cannot read the case's reference records: {exc}", err=True)
             raise typer.Exit(2)
-    st = Settings(cutoff_hz=cutoff if cutoff > 0 else None, threshold=threshold, impulse_window_s=impulse_window,
-                  rms_window=window)
+    order = 4
+    if cutoff is None:  # the filter is the case's, declared; never implied
+        declared = [case_filter(d) for d in dirs]
+        cutoff, order, _ = declared[0]
+        if any(f[:2] != declared[0][:2] for f in declared[1:]):
+            typer.echo(f"warning: the runs' cases declare different filters; using the first's "
+                       f"({cutoff or 'none'} Hz, {dirs[0]}); --cutoff sets one", err=True)
+    st = Settings(cutoff_hz=cutoff if cutoff else None, order=order, threshold=threshold,
+                  impulse_window_s=impulse_window, rms_window=window)
     cmp = run_compare(list(dirs), ref, list(probe) if probe else None, st)
     kept = [s for s in ref or [] if not probe or s.name in probe]
     missing = unmatched(ref or [], cmp, list(probe) if probe else None)
