@@ -34,6 +34,8 @@ _LIST = [
            term=True),
     Effect("flow.tensile_correction", "Monaghan's artificial pressure against the tensile instability",
            ("flow.free_surface",), term=True),
+    Effect("flow.riemann", "pressure and continuity fluxes from a low-dissipation Riemann solver (Zhang, Hu & "
+           "Adams 2017)", ("flow.free_surface",), term=True),
     Effect("probe.pressure", "pressure at named points and on face panels", ("flow.free_surface",)),
     Effect("probe.sensor", "pressure read as a transducer does: averaged over its face and over each sampling "
            "interval", ("probe.pressure",), term=True),

@@ -101,7 +101,8 @@ class SPHRun:
             sps=sps, nu=scene.nu, dp=dp, diffusion=diff.kind if diff else None, delta=diff.delta if diff else 0.0,
             xsph=o.xsph, shepard=o.shepard_every > 0,
             visc_bound=self.boundary.viscous_factor(),
-            tensile=o.tensile_correction if "flow.tensile_correction" in effects else None)
+            tensile=o.tensile_correction if "flow.tensile_correction" in effects else None,
+            riemann=(o.riemann.limiter, o.riemann.hydrostatic) if "flow.riemann" in effects else None)
         self.evaluator = self.boundary.wrap(self.evaluator, self)
         self.integrator = make_integrator(o.integrator, self.evaluator, h=self.h, c0=self.c0, rho0=scene.rho0,
                                           cfl=o.cfl, move_boundary=self._move if self.motion else None,
@@ -193,6 +194,7 @@ class SPHRun:
         attrs.update(self.boundary.attributes())
         attrs["viscosity_boundary_factor"] = self.boundary.viscous_factor()
         attrs["tensile_correction"] = float(self.opts.tensile_correction or 0.0)
+        attrs["riemann_limiter"] = float(self.opts.riemann.limiter) if "flow.riemann" in self.effects else 0.0
         return build_dataset(self.scene, self.series, attrs)
 
     # ------------------------------------------------------------------ checkpoints

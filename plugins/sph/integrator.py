@@ -182,13 +182,14 @@ def make_evaluator(grid: CellGrid, *, kernel: str = "wendland", h: float, rho0: 
                    sps: bool = False, nu: float = 1.0e-6, dp: float | None = None,
                    diffusion: str | None = "fourtakas", delta: float = 0.1,
                    xsph: float | None = None, shepard: bool = False,
-                   visc_bound: float = 1.0, tensile: float | None = None) -> ForceEvaluator:
+                   visc_bound: float = 1.0, tensile: float | None = None,
+                   riemann: tuple[float, bool] | None = None) -> ForceEvaluator:
     """Build rates/EOS/Shepard kernels with only the enabled terms and wrap them."""
     dim = grid.dim
     rates = make_rates(dim, kernel, h, rho0=rho0, c0=c0, gravity=gravity, alpha=alpha, sps=sps,
                        nu=nu, dp=dp, diffusion=diffusion, delta=delta, gamma=gamma, xsph=xsph,
                        periodic_axis=grid.periodic_axis, period=grid.period, visc_bound=visc_bound,
-                       tensile=tensile)
+                       tensile=tensile, riemann=riemann)
     _, _, pressure_all = make_tait(rho0, c0, gamma)
     shep = (make_shepard(dim, kernel, h, grid.periodic_axis, grid.period) if shepard else None)
     return ForceEvaluator(grid, rates, pressure_all, shepard=shep,

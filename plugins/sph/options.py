@@ -26,6 +26,13 @@ class DensityDiffusion(Strict):
     delta: float = Field(0.1, ge=0, description="delta coefficient [1]")
 
 
+class Riemann(Strict):
+    limiter: PositiveFloat = Field(3.0, description="eta of the dissipation limiter beta = min(eta max(dU, 0), c0), "
+                                   "dU the pair's closing speed (Zhang, Hu & Adams 2017: 3) [1]")
+    hydrostatic: bool = Field(True, description="the continuity flux's pressure difference without its hydrostatic "
+                              "part (as Fourtakas et al. 2019 for delta-SPH), so still water keeps its density")
+
+
 class SPHOptions(Strict):
     kernel: Literal["wendland", "cubic"] = Field("wendland", description="smoothing kernel")
     integrator: Literal["symplectic", "verlet"] = Field("symplectic", description="time integrator")
@@ -63,6 +70,9 @@ class SPHOptions(Strict):
     wall_function: bool = Field(False, description="the walls' shear from the smooth-wall law of the wall (Spalding "
                                 "1961) at mDBC's ghost nodes, in place of the viscous terms between fluid and "
                                 "boundary particles (needs boundary: mdbc)")
+    riemann: Riemann | None = Field(None, description="pressure and continuity fluxes from a low-dissipation "
+                                    "Riemann solver (Zhang, Hu & Adams 2017; kernels/riemann.py) in place of the "
+                                    "pressure gradient and the continuity equation: {} for its defaults; null: off")
     tensile_correction: float | None = Field(None, ge=0, description="Monaghan's (2000) artificial pressure "
                                              "against the tensile instability: epsilon of R = eps |P|/rho^2 for "
                                              "negative pressures, 0.2 in his paper [1]; null: off")
@@ -108,6 +118,9 @@ def effects_from(o: SPHOptions, spec) -> list[tuple[str, str]]:
         out.append(("flow.wall_function", "solver.sph.wall_function = true"))
     if o.tensile_correction:
         out.append(("flow.tensile_correction", f"solver.sph.tensile_correction = {o.tensile_correction}"))
+    if o.riemann is not None:
+        out.append(("flow.riemann", f"solver.sph.riemann = {{limiter: {o.riemann.limiter:g}, hydrostatic: "
+                                    f"{str(o.riemann.hydrostatic).lower()}}}"))
     d = o.diffusion()
     if d is not None:
         out.append(("flow.density_diffusion", f"solver.sph.density_diffusion = {d.kind} (delta {d.delta})"))

@@ -30,7 +30,7 @@ def pair_geometry(pos, pax=None, period=None, h=None):
 
 
 def ref_rates(pos, vel, rho, press, mass, kind, *, dim, kk, h, rho0, c0, g, alpha, sps, nu, dp,
-              diffusion, delta, gamma, xsph, pax=None, period=None, visc_bound=1.0, tensile=None):
+              diffusion, delta, gamma, xsph, pax=None, period=None, visc_bound=1.0, tensile=None, riemann=None):
     n = len(pos)
     d, r2 = pair_geometry(pos, pax, period)
     r = np.sqrt(r2)
@@ -64,6 +64,17 @@ def ref_rates(pos, vel, rho, press, mass, kind, *, dim, kk, h, rho0, c0, g, alph
     if alpha is not None:
         rbar = 0.5 * (rho[:, None] + rho[None, :])
         pab = pab + vf * np.where(dot < 0, -alpha * c0 * h * dot / (r2 + eta2) / rbar, 0.0)
+    if riemann is not None:  # Zhang, Hu & Adams (2017): 2 P* / (rho_a rho_b) in place of P_a/rho_a^2 + P_b/rho_b^2
+        eta, hydrostatic = riemann
+        with np.errstate(divide="ignore", invalid="ignore"):
+            du = np.where(inside, -dot / np.where(r > 0, r, 1), 0.0)
+        beta = np.minimum(np.maximum(eta * du, 0.0), c0)
+        ra_rb = rho[:, None] + rho[None, :]
+        pstar = 0.5 * (press[:, None] + press[None, :]) + 0.25 * beta * ra_rb * du
+        pab = pab - (pr[:, None] + pr[None, :]) + 2 * pstar / (rho[:, None] * rho[None, :])
+        dP = press[None, :] - press[:, None] - (rho0 * abs(g[-1]) * d[..., -1] if hydrostatic else 0.0)
+        flux = rho[:, None] * (mass / rho)[None, :] * f_all * (dot - 2 * dP * r / (ra_rb * c0))
+        drho = np.where(fluid, flux.sum(1), drho)
     acc = -(mb[..., None] * pab[..., None] * grad).sum(1)
     ff = fluid[:, None] & fluid[None, :]
     if sps:

@@ -128,3 +128,18 @@ def test_tensile_correction_only_when_asked(cases_dir):
     plan = make_plan(load_case(case, ["solver.sph.tensile_correction=0.2"]).spec)
     why = {e.effect: e.reason for e in plan.effects}
     assert why["flow.tensile_correction"] == "solver.sph.tensile_correction = 0.2"
+
+
+def test_riemann_and_sensor_are_planned_only_when_asked(cases_dir):
+    sets = ["solver.sph.riemann={limiter: 2.0}",
+            "requests.pressure=[{name: P1, at: [3.22, 0.16], sensor: {diameter: 0.009, rate: 1000}}]"]
+    plan = make_plan(load_case(cases_dir / "dambreak_wall_2d.yaml", sets).spec)
+    why = {e.effect: e.reason for e in plan.effects}
+    assert why["flow.riemann"] == "solver.sph.riemann = {limiter: 2, hydrostatic: true}"
+    assert why["probe.sensor"] == "requests.pressure.0.sensor"
+    plain = make_plan(load_case(cases_dir / "dambreak_wall_2d.yaml").spec).effect_names
+    assert "flow.riemann" not in plain and "probe.sensor" not in plain
+    # interFoam has no Riemann term: as the fluid plugin it leaves it out with a note, and reads the sensor
+    of = make_plan(load_case(cases_dir / "dambreak_wall_2d.yaml", sets).spec, only="openfoam")
+    assert "flow.riemann" not in of.effect_names and "probe.sensor" in of.effect_names
+    assert any("flow.riemann" in n for n in of.notes)

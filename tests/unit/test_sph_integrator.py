@@ -46,13 +46,13 @@ def hydrostatic_state(width, height, dp, c0):
 
 
 def solver(width, height, dp, *, scheme="symplectic", coef_h=1.0, alpha=0.01,
-           diffusion="fourtakas", shepard_every=0, **kw):
+           diffusion="fourtakas", shepard_every=0, riemann=None, **kw):
     c0 = 10.0 * math.sqrt(G * height)
     h = coef_h * math.sqrt(2) * dp
     margin = 4 * dp
     grid = CellGrid([-margin, -margin], [width + margin, 1.6 * height + margin], h)
     ev = make_evaluator(grid, kernel="wendland", h=h, rho0=RHO0, c0=c0, gravity=G, alpha=alpha,
-                        diffusion=diffusion, shepard=shepard_every > 0)
+                        diffusion=diffusion, shepard=shepard_every > 0, riemann=riemann)
     integ = make_integrator(scheme, ev, h=h, c0=c0, rho0=RHO0, cfl=0.2,
                             shepard_every=shepard_every, **kw)
     return grid, ev, integ, h, c0
@@ -67,6 +67,8 @@ def solver(width, height, dp, *, scheme="symplectic", coef_h=1.0, alpha=0.01,
     ("verlet", 0.3, dict(diffusion=None, recouple=50)),
     ("verlet", 0.3, dict(diffusion="fourtakas", recouple=10)),
     ("verlet", 0.3, dict(diffusion="fourtakas")),
+    # the Riemann fluxes alone (kernels/riemann.py: no artificial viscosity, no delta-SPH)
+    ("symplectic", 0.5, dict(diffusion=None, alpha=None, riemann=(3.0, True))),
 ])
 def test_hydrostatic_column_stays_at_rest(scheme, t_end, kw):
     W, H, dp = 0.40, 0.25, 0.01          # 1,000 fluid particles

@@ -160,6 +160,7 @@ CONFIGS = [
     dict(alpha=0.01, sps=True, diffusion="fourtakas", xsph=None, visc_bound=0.3),
     dict(alpha=0.01, sps=False, diffusion="fourtakas", xsph=None, tensile=0.2),
     dict(alpha=0.01, sps=False, diffusion="fourtakas_pair", xsph=None),
+    dict(alpha=None, sps=False, diffusion=None, xsph=None, riemann=(3.0, True)),
 ]
 
 

@@ -22,10 +22,12 @@ Outputs (written, never read; no races, each particle sums over its own neighbou
 The terms, one factory each (r_ab = r_a - r_b, v_ab = v_a - v_b, grad = grad_a W_ab):
 
 * continuity, for every particle (``continuity.py``; a boundary particle's from what moves
-  relative to it) [+ density diffusion between fluid particles, ``diffusion.py``];
+  relative to it) [+ density diffusion between fluid particles, ``diffusion.py``]; or the
+  Riemann solver's continuity flux (``riemann.py``);
 * momentum (fluid a, b = fluid and boundary): the pressure gradient (``momentum.py``) with the
   artificial pressure (``tensile``) and the artificial viscosity (``viscosity.py``) inside it, plus
-  laminar + SPS (``viscosity.py``) and gravity;
+  laminar + SPS (``viscosity.py``) and gravity; or the Riemann solver's pressure flux in place of
+  the pressure gradient;
 * XSPH (``xsph.py``).
 
 ``make_rates`` builds the list of enabled terms from its arguments (:func:`rate_terms`) and
@@ -46,6 +48,7 @@ from .diffusion import make_diffusion
 from .gather import make_gather
 from .jit import kernel
 from .momentum import make_pressure_gradient, make_tensile
+from .riemann import make_riemann_continuity, make_riemann_pressure
 from .smoothing import make_kernel
 from .terms import Arrays, Own, TermContext, chain, has_slot, make_pair_record
 from .viscosity import make_artificial_viscosity, make_laminar, make_sps
@@ -65,7 +68,7 @@ def _gravity_vector(gravity, dim):
 
 def rate_terms(ctx: TermContext, *, gvec, alpha=0.01, sps=False, nu=1.0e-6, cs_smag=0.12, blin=0.0066,
                diffusion="fourtakas", delta=0.1, xsph=None, periodic_axis=None, period=None, visc_bound=1.0,
-               tensile=None) -> list:
+               tensile=None, riemann=None) -> list:
     """The enabled terms, in the order their contributions are added."""
     if sps and ctx.dp is None:
         raise ValueError("sps needs dp (the Smagorinsky filter length)")
@@ -75,7 +78,11 @@ def rate_terms(ctx: TermContext, *, gvec, alpha=0.01, sps=False, nu=1.0e-6, cs_s
     extras = [artificial_pressure] if tensile else []
     if alpha is not None and alpha != 0.0:
         extras.append(make_artificial_viscosity(ctx, alpha, visc_bound))
-    terms = [make_continuity(ctx), make_pressure_gradient(ctx, extras)]
+    if riemann is not None:  # (eta, hydrostatic): the Riemann fluxes in place of continuity and pressure
+        eta, hydrostatic = riemann
+        terms = [make_riemann_continuity(ctx, float(-gvec[-1]), hydrostatic), make_riemann_pressure(ctx, eta, extras)]
+    else:
+        terms = [make_continuity(ctx), make_pressure_gradient(ctx, extras)]
     if sps:
         terms += [make_laminar(ctx, nu, visc_bound),
                   make_sps(ctx, dp=ctx.dp, cs=cs_smag, blin=blin, periodic_axis=periodic_axis, period=period)]
@@ -92,7 +99,8 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
                nu: float = 1.0e-6, dp: float | None = None, cs_smag: float = 0.12,
                blin: float = 0.0066, diffusion: str | None = "fourtakas", delta: float = 0.1,
                gamma: float = 7.0, xsph: float | None = None, periodic_axis: int | None = None,
-               period: float | None = None, visc_bound: float = 1.0, tensile: float | None = None):
+               period: float | None = None, visc_bound: float = 1.0, tensile: float | None = None,
+               riemann: tuple[float, bool] | None = None):
     """Build the jitted ``rates`` function with only the enabled terms (see module doc).
 
     gravity: scalar g (acts as -|g| along the last axis) or a (dim,) vector.
@@ -103,6 +111,8 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
     visc_bound: factor on the viscous terms of fluid-boundary pairs.
     tensile: Monaghan's (2000) artificial pressure epsilon for negative pressures (0.2 there), None
     omits it; needs ``dp`` (the particle spacing in f_ab = W(r)/W(dp)).
+    riemann: (eta, hydrostatic) of the Riemann fluxes (``riemann.py``) in place of the continuity
+    equation and the pressure gradient, None for those.
     """
     if dim not in (2, 3):
         raise ValueError("dim must be 2 or 3")
@@ -113,7 +123,7 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
     gvec = _gravity_vector(gravity, dim)
     terms = rate_terms(ctx, gvec=gvec, alpha=alpha, sps=sps, nu=nu, cs_smag=cs_smag, blin=blin,
                        diffusion=diffusion, delta=delta, xsph=xsph, periodic_axis=periodic_axis, period=period,
-                       visc_bound=visc_bound, tensile=tensile)
+                       visc_bound=visc_bound, tensile=tensile, riemann=riemann)
     rates = compose_rates(ctx, terms, gvec, xsph_eps=xsph, periodic_axis=periodic_axis, period=period)
     # the reaction of the same terms on moving boundary particles (the work of a paddle): built, and
     # compiled, only when a run with a moving boundary asks for it
@@ -121,7 +131,7 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
     rates.flags = dict(dim=dim, kernel=kernel_kind, h=float(h), viscosity=alpha is not None and alpha != 0.0,
                        sps=bool(sps), diffusion=diffusion, xsph=xsph is not None and xsph != 0.0,
                        periodic_axis=periodic_axis, visc_bound=float(visc_bound),
-                       tensile=float(tensile) if tensile else 0.0, terms=[t.name for t in terms])
+                       tensile=float(tensile) if tensile else 0.0, riemann=riemann, terms=[t.name for t in terms])
     return rates
 
 
