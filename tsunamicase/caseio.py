@@ -48,7 +48,7 @@ def _fmt_loc(loc) -> str:
     parts = []
     for p in loc:
         # pydantic adds the union member or literal name to the location; drop the noise
-        if isinstance(p, str) and ("[" in p or p.startswith("function-") or p in ("list[...]",)):
+        if isinstance(p, str) and ("[" in p or p.startswith(("function-", "<")) or p in ("list[...]",)):
             continue
         parts.append(str(p))
     return ".".join(parts)

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from typing import Annotated, Any, Literal, Union
 
-from pydantic import AfterValidator, Field, PositiveFloat, field_validator, model_validator
+from pydantic import AfterValidator, Discriminator, Field, PositiveFloat, Tag, field_validator, model_validator
 
 from . import sections
 from .plugin_api import Strict, Vec, Vec3
@@ -212,6 +212,16 @@ class PanelProbe(Strict):
     panel: PanelSpec
 
 
+def _probe_kind(v) -> str:
+    """A pressure request is a face panel when it says 'panel', else a point (so that a bad key is
+    reported against the one the user meant, not against both)."""
+    return "<panel>" if isinstance(v, dict) and "panel" in v or isinstance(v, PanelProbe) else "<point>"
+
+
+PressureRequest = Annotated[Union[Annotated[PressurePoint, Tag("<point>")], Annotated[PanelProbe, Tag("<panel>")]],
+                            Discriminator(_probe_kind)]
+
+
 class Gauge(Strict):
     name: str = Field(..., description="gauge name")
     x: float = Field(..., description="x of the vertical gauge line [m]")
@@ -241,7 +251,7 @@ def _reference_solver(name: str) -> str:
 
 
 class Requests(Strict):
-    pressure: list[Union[PressurePoint, PanelProbe]] = Field(default_factory=list, description="pressure probes [Pa]")
+    pressure: list[PressureRequest] = Field(default_factory=list, description="pressure probes [Pa]")
     elevation: list[Gauge] = Field(default_factory=list, description="free-surface gauges [m]")
     velocity: list[PointProbe] = Field(default_factory=list, description="velocity probes [m s-1]")
     force: list[ForceRequest] = Field(default_factory=list, description="forces on faces [N; N m-1 in 2-D]")
