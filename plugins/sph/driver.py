@@ -171,9 +171,12 @@ class SPHRun:
         self.k += 1
 
     def _read_sensors(self):
-        """The sensors' face averages now, into their recorder (after every step: sensor.py)."""
+        """The sensors' face averages now, into their recorder (after every step, tsunamicase/sensors.py),
+        with the cells of the step's last evaluation (the particles moved by under a step's travel since,
+        as in ``_add_work``; the kernel at the support's edge weighs what that misses) and the pressure of
+        the final density."""
         st = self.state
-        cells = self.evaluator.neighbours(st)
+        cells = self.evaluator.cells if self.evaluator.cells is not None else self.evaluator.neighbours(st)
         press = np.empty_like(st.rho)
         self.evaluator.pressure_all(st.rho, press)
         for t, v in self.recorder.add(st.t, self.measure.sensors(st, press, cells)):
