@@ -164,12 +164,16 @@ CONFIGS = [
 ]
 
 
-# Every configuration in 3-D (where the y components are compiled too); in 2-D the default one (index 2)
-# and the one with the most terms (6) in the fast tier, the rest in the validation tier: each is a
-# compilation of its own (5-12 s), and the 2-D and 3-D kernels differ only in the components compiled
+# In 3-D (where the y components are compiled too) every configuration but three whose terms others
+# hold (1: none of them; 4: SPS and Fourtakas, in 6; 5: a boundary factor, in 6); in 2-D the default
+# one (index 2) and the one with the most terms (6) in the fast tier; the rest in the validation tier.
+# Each is a compilation of its own (10-16 s on 2 cores), and the 2-D and 3-D kernels differ only in the
+# components compiled.
 FAST_2D = (2, 6)
+VALIDATION_3D = (1, 4, 5)
 RATE_CASES = [pytest.param(dim, cfg, id=f"{'-'.join(f'{k}={v}' for k, v in cfg.items())}-{dim}",
-                           marks=() if dim == 3 or i in FAST_2D else pytest.mark.validation)
+                           marks=() if (dim == 3 and i not in VALIDATION_3D) or (dim == 2 and i in FAST_2D)
+                           else pytest.mark.validation)
               for i, cfg in enumerate(CONFIGS) for dim in (2, 3)]
 
 
@@ -208,7 +212,8 @@ def test_rates_match_bruteforce(dim, cfg):
         np.testing.assert_allclose(xs, rx, rtol=1e-9, atol=1e-10 * np.abs(rx).max())
 
 
-@pytest.mark.parametrize("dim,pax", [(2, 0), (3, 1)])
+# the 3-D case in the fast tier, the 2-D one (a compilation of 16 s) in the validation tier
+@pytest.mark.parametrize("dim,pax", [pytest.param(2, 0, marks=pytest.mark.validation), (3, 1)])
 def test_rates_periodic_minimum_image(dim, pax):
     dp = 0.01
     n = 200 if dim == 2 else 216
