@@ -12,27 +12,15 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from tests.helpers.sph_runs import run_cached
-from tsunamicase.caseio import load_case
-from tsunamicase.plugin_api import RunContext
+from tests.helpers.sph_runs import run_cached, sph_run
 from tsunamicase.results import read_dataset
-from tsunamicase.scene import resolve
-from tsunamicase_sph.driver import SPHRun
 
 ROOT = Path(__file__).resolve().parents[2]
 EFFECTS = frozenset({"flow.free_surface", "flow.viscosity.artificial", "flow.density_diffusion", "probe.front"})
 
 
 def make_run(tmp, sets, resume=False, stop_at=None):
-    loaded = load_case(ROOT / "cases" / "dambreak_2d.yaml", sets)
-    scene = resolve(loaded)
-    ctx = RunContext(out_dir=Path(tmp), options=loaded.spec.solver.sph.model_dump(), resume=resume)
-    if stop_at is not None:
-        def progress(done, total, text="", _ctx=ctx):
-            if done >= stop_at:
-                _ctx.request_stop()
-        ctx.progress = progress
-    return SPHRun(scene, EFFECTS, ctx.options, ctx)
+    return sph_run("dambreak_2d.yaml", sets, EFFECTS, tmp, resume, stop_at)
 
 
 SETS = ["resolution.dp=0.02", "time.end=0.1", "time.output_interval=0.01"]

@@ -11,13 +11,12 @@ import numpy as np
 import pytest
 import yaml
 
+from tests.helpers.sph_runs import sph_run
 from tsunamicase.caseio import CaseError, load_case, load_text
-from tsunamicase.plugin_api import RunContext
 from tsunamicase.results import read_dataset
 from tsunamicase.runner import run_case
 from tsunamicase.scene import resolve
 from tsunamicase.sensors import SensorRecorder, face_layout
-from tsunamicase_sph.driver import SPHRun
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -143,14 +142,7 @@ SETS = ["resolution.dp=0.02", "time.end=0.1", "time.output_interval=0.01",
 
 
 def make_run(tmp, resume=False, stop_at=None):
-    loaded = load_case(ROOT / "cases" / "dambreak_2d.yaml", SETS)
-    ctx = RunContext(out_dir=Path(tmp), options=loaded.spec.solver.sph.model_dump(), resume=resume)
-    if stop_at is not None:
-        def progress(done, total, text="", _ctx=ctx):
-            if done >= stop_at:
-                _ctx.request_stop()
-        ctx.progress = progress
-    return SPHRun(resolve(loaded), EFFECTS, ctx.options, ctx)
+    return sph_run("dambreak_2d.yaml", SETS, EFFECTS, tmp, resume, stop_at)
 
 
 @pytest.mark.heavy(15)
