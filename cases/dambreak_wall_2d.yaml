@@ -19,8 +19,10 @@ water:
   - block: {min: [0.0, 0.0], max: [1.2, 0.6]}
 requests:
   pressure:
-    - {name: P1, at: [3.22, 0.16]}
-    - {name: P2, at: [3.22, 0.584]}
+    # each also read as a 9 mm sensor (docs/sph.md, "Sensors"): sensor_pressure is what compares with
+    # the experiment; Buchner's sampling rate is not in our sources, 1 kHz is Kleefsman's
+    - {name: P1, at: [3.22, 0.16], sensor: {diameter: 0.009, rate: 1000}}
+    - {name: P2, at: [3.22, 0.584], sensor: {diameter: 0.009, rate: 1000}}
   force:
     - {structure: tank, faces: [xmax]}
   front: {axis: x}

@@ -137,8 +137,10 @@ def test_riemann_and_sensor_are_planned_only_when_asked(cases_dir):
     why = {e.effect: e.reason for e in plan.effects}
     assert why["flow.riemann"] == "solver.sph.riemann = {limiter: 2, hydrostatic: true}"
     assert why["probe.sensor"] == "requests.pressure.0.sensor"
-    plain = make_plan(load_case(cases_dir / "dambreak_wall_2d.yaml").spec).effect_names
-    assert "flow.riemann" not in plain and "probe.sensor" not in plain
+    assert "flow.riemann" not in make_plan(load_case(cases_dir / "dambreak_wall_2d.yaml").spec).effect_names
+    plain = make_plan(load_case(cases_dir / "dambreak_wall_2d.yaml", ["requests.pressure=[{name: P1, at: [3.22, "
+                                                                       "0.16]}]"]).spec).effect_names
+    assert "probe.sensor" not in plain and "probe.pressure" in plain
     # interFoam has no Riemann term: as the fluid plugin it leaves it out with a note, and reads the sensor
     of = make_plan(load_case(cases_dir / "dambreak_wall_2d.yaml", sets).spec, only="openfoam")
     assert "flow.riemann" not in of.effect_names and "probe.sensor" in of.effect_names
