@@ -189,7 +189,7 @@ def parse_case(case_dir: Path, info: CaseInfo | None = None, *, status: str = "c
                 ts, v = series(fo, "p")
                 face[:, k] += w * np.interp(t, ts, v[:, col] + info.rho_air * info.g * float(loc[2]))
         rec, samples = SensorRecorder(len(info.sensors), info.sensor_rate), []
-        if len(t) and t[0] > 0.0:  # the series start after the first step: the state at t = 0 is at rest
+        if len(t) and t[0] > 0.0:  # interFoam writes nothing before its first step: that reading stands for t = 0
             samples += rec.add(0.0, face[0])
         for i in range(len(t)):
             samples += rec.add(float(t[i]), face[i])
