@@ -69,6 +69,20 @@ def variable(name: str, data, dim: int, dims: tuple[str, ...] | None = None, **a
     return xr.Variable(dims or cdims, np.asarray(data), attrs=a)
 
 
+def sensor_variables(names, times, values, rate: float, diameter, position, dim: int) -> tuple[dict, dict]:
+    """(coords, data_vars) of the sensors' readings: ``values`` (T, S) at ``times`` (T,) on the axis
+    ``sensor_time``, the same for every plugin that reads sensors (tsunamicase/sensors.py)."""
+    coords = {"sensor": ("sensor", list(names)),
+              "sensor_time": ("sensor_time", np.asarray(times, float),
+                              {"units": "s", "long_name": "time of the sensors' samples"})}
+    data_vars = {
+        "sensor_pressure": variable("sensor_pressure", np.asarray(values, float).reshape(-1, len(names)), dim,
+                                    sampling_rate_hz=rate),
+        "sensor_diameter": variable("sensor_diameter", np.asarray(diameter, float), dim),
+        "sensor_position": variable("sensor_position", np.asarray(position, float), dim)}
+    return coords, data_vars
+
+
 def clean_attrs(attrs: dict) -> dict:
     out = {}
     for k, v in attrs.items():

@@ -29,7 +29,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from tsunamicase.results import variable
+from tsunamicase.results import sensor_variables, variable
 from tsunamicase.sensors import SensorRecorder
 
 from .caseinfo import CaseInfo
@@ -193,15 +193,12 @@ def parse_case(case_dir: Path, info: CaseInfo | None = None, *, status: str = "c
             samples += rec.add(0.0, face[0])
         for i in range(len(t)):
             samples += rec.add(float(t[i]), face[i])
-        coords["sensor"] = ("sensor", [sn["name"] for sn in info.sensors])
-        coords["sensor_time"] = ("sensor_time", np.array([a for a, _ in samples]),
-                                 {"units": "s", "long_name": "time of the sensors' samples"})
-        data_vars["sensor_pressure"] = variable("sensor_pressure", np.array([b for _, b in samples])
-                                                .reshape(-1, len(info.sensors)), dim, sampling_rate_hz=info.sensor_rate)
-        data_vars["sensor_diameter"] = variable("sensor_diameter", np.array([sn["diameter"] for sn in info.sensors]),
-                                                dim)
         pos = np.array([sn["position"] for sn in info.sensors])
-        data_vars["sensor_position"] = variable("sensor_position", pos[:, [0, 2]] if dim == 2 else pos, dim)
+        c, v = sensor_variables([sn["name"] for sn in info.sensors], [a for a, _ in samples],
+                                [b for _, b in samples], info.sensor_rate, [sn["diameter"] for sn in info.sensors],
+                                pos[:, [0, 2]] if dim == 2 else pos, dim)
+        coords.update(c)
+        data_vars.update(v)
 
     # elevation
     if info.gauges:

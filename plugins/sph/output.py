@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from tsunamicase.results import variable
+from tsunamicase.results import sensor_variables, variable
 from tsunamicase.vtk_series import title
 
 
@@ -31,13 +31,10 @@ def build_dataset(scene, series: dict[str, list], attrs: dict) -> xr.Dataset:
         data_vars["probe_surface"] = variable("probe_surface", np.array(pr.surface, dtype=object), dim)
     if "sensor_pressure" in series:
         ss = scene.sensors
-        coords["sensor"] = list(ss.names)
-        coords["sensor_time"] = ("sensor_time", np.asarray(series["sensor_time"], float),
-                                 {"units": "s", "long_name": "time of the sensors' samples"})
-        data_vars["sensor_pressure"] = variable("sensor_pressure", np.asarray(series["sensor_pressure"], float)
-                                                .reshape(-1, len(ss.names)), dim, sampling_rate_hz=ss.rate)
-        data_vars["sensor_diameter"] = variable("sensor_diameter", ss.diameter, dim)
-        data_vars["sensor_position"] = variable("sensor_position", scene.probes.position[ss.probe], dim)
+        c, v = sensor_variables(ss.names, series["sensor_time"], series["sensor_pressure"], ss.rate, ss.diameter,
+                                scene.probes.position[ss.probe], dim)
+        coords.update(c)
+        data_vars.update(v)
     if "force" in series:
         coords["surface"] = list(scene.surfaces)
         data_vars["force"] = variable("force", stack("force", (len(scene.surfaces),)), dim)
