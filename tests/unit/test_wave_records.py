@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from tsunamicase.wave_records import zero_crossing_waves
+from tsunamicase.wave_records import incident_reflected, zero_crossing_waves
 
 
 def test_zero_crossing_waves():
@@ -24,3 +24,27 @@ def test_zero_crossing_about_given_mean_and_window():
     assert zero_crossing_waves(t, eta, 0.0, 10.0, mean=0.0) == []
     # too short a window: no wave
     assert zero_crossing_waves(t, eta, 2.0, 2.004) == []
+
+
+@pytest.mark.parametrize("a_r", [0.0, 0.013, 0.04])
+@pytest.mark.parametrize("dx", [0.19, 0.35])
+def test_incident_and_reflected_waves_from_two_gauges(a_r, dx):
+    # a partial standing wave of known parts, with noise and a set-up: the two-gauge split recovers them
+    k, period, a_i = 8.25, 0.8, 0.02
+    w = 2 * np.pi / period
+    t = np.arange(0.0, 16.0, 0.01)
+    rng = np.random.default_rng(1)
+
+    def eta(x):
+        return (0.004 + a_i * np.cos(w * t - k * x + 0.4) + a_r * np.cos(w * t + k * x - 1.1)
+                + 0.001 * rng.standard_normal(t.size))
+
+    got_i, got_r = incident_reflected(t, eta(0.6), eta(0.6 + dx), 0.6, 0.6 + dx, k, period, 0.0, 16.0)
+    assert got_i == pytest.approx(a_i, abs=2e-4)
+    assert got_r == pytest.approx(a_r, abs=2e-4)
+
+
+def test_two_gauges_half_a_wavelength_apart_are_refused():
+    t = np.linspace(0, 8, 801)
+    with pytest.raises(ValueError, match="multiple of pi"):
+        incident_reflected(t, np.sin(t), np.sin(t), 0.0, np.pi / 8.25, 8.25, 0.8, 0.0, 8.0)
