@@ -36,6 +36,8 @@ _LIST = [
            ("flow.free_surface",), term=True),
     Effect("flow.riemann", "pressure and continuity fluxes from a low-dissipation Riemann solver (Zhang, Hu & "
            "Adams 2017)", ("flow.free_surface",), term=True),
+    Effect("flow.damping_zone", "passive wave absorption: the fluid's velocity reduced in zones (Altomare et al. "
+           "2017)", ("flow.free_surface",), term=True),
     Effect("probe.pressure", "pressure at named points and on face panels", ("flow.free_surface",)),
     Effect("probe.sensor", "pressure read as a transducer does: averaged over its face and over each sampling "
            "interval", ("probe.pressure",), term=True),

@@ -9,7 +9,8 @@ output is shortened to land on it); with Verlet the first step past an output ti
 sampled. A non-finite position, velocity or density stops the run at once with
 ``status=diverged``; so does a fluid density outside rho0 (1 +- ``density_guard``) and a time
 step below ``dt_floor`` x the starting step. Where a paddle moves, its work on the fluid is
-accumulated every step (``work_boundaries``, the energy budget's input; kernels/boundary_force.py). The
+accumulated every step (``work_boundaries``, the energy budget's input; kernels/boundary_force.py);
+where the case declares damping zones their velocity factor follows every step (damping.py). The
 full state is checkpointed 30 s of wall time after the start, then at wall-clock intervals, on
 interruption (checked every step) and (the last good output's state) on divergence; ``--resume``
 continues from it bit for bit.
@@ -131,6 +132,11 @@ class SPHRun:
         self.wall_before = 0.0
         self.snap_k = 0
         self.dt_start = None  # the first step's natural dt: the dt_floor guard's reference
+        self.damping = None
+        if "flow.damping_zone" in effects:
+            from .damping import DampingZones
+
+            self.damping = DampingZones(o.damping)
 
     # ------------------------------------------------------------------ hooks
     def _move(self, t, state):
@@ -278,6 +284,8 @@ class SPHRun:
                     st.dt = remaining
             t_before = st.t
             self.integrator.step(st)
+            if self.damping is not None:
+                self.damping.apply(st, st.t - t_before)
             if first_step_s is None:
                 first_step_s = time.perf_counter() - t0  # includes the kernels' JIT compilation
                 log.info("sph: first step took %.1f s", first_step_s)

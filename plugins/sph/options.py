@@ -8,7 +8,7 @@ from typing import Literal
 
 from pydantic import Field, PositiveFloat, field_validator, model_validator
 
-from tsunamicase.plugin_api import Strict
+from tsunamicase.plugin_api import Strict, Vec
 
 from .boundaries import BOUNDARIES, boundary_names
 
@@ -31,6 +31,14 @@ class Riemann(Strict):
                                    "dU the pair's closing speed (Zhang, Hu & Adams 2017: 3) [1]")
     hydrostatic: bool = Field(True, description="the continuity flux's pressure difference without its hydrostatic "
                               "part (as Fourtakas et al. 2019 for delta-SPH), so still water keeps its density")
+
+
+class DampingZone(Strict):
+    start: Vec = Field(description="where the damping begins, a point of the zone's line [m]")
+    end: Vec = Field(description="where it reaches full strength; the strength ramps as s^2 along start -> end "
+                     "and stays full beyond end (damping.py) [m]")
+    strength: PositiveFloat = Field(10.0, description="beta of the velocity factor 1 - dt beta s^2 each step "
+                                    "(Altomare et al. 2017; DualSPHysics' redumax) [s-1]")
 
 
 class SPHOptions(Strict):
@@ -73,6 +81,8 @@ class SPHOptions(Strict):
     riemann: Riemann | None = Field(None, description="pressure and continuity fluxes from a low-dissipation "
                                     "Riemann solver (Zhang, Hu & Adams 2017; kernels/riemann.py) in place of the "
                                     "pressure gradient and the continuity equation: {} for its defaults; null: off")
+    damping: list[DampingZone] = Field(default_factory=list, description="passive wave absorption: zones "
+                                       "where the fluid's velocity is reduced each step (damping.py); [] none")
     tensile_correction: float | None = Field(None, ge=0, description="Monaghan's (2000) artificial pressure "
                                              "against the tensile instability: epsilon of R = eps |P|/rho^2 for "
                                              "negative pressures, 0.2 in his paper [1]; null: off")
@@ -121,6 +131,9 @@ def effects_from(o: SPHOptions, spec) -> list[tuple[str, str]]:
     if o.riemann is not None:
         out.append(("flow.riemann", f"solver.sph.riemann = {{limiter: {o.riemann.limiter:g}, hydrostatic: "
                                     f"{str(o.riemann.hydrostatic).lower()}}}"))
+    if o.damping:
+        out.append(("flow.damping_zone", "solver.sph.damping = " + "; ".join(
+            f"{z.start} -> {z.end} m, {z.strength:g} s-1" for z in o.damping)))
     d = o.diffusion()
     if d is not None:
         out.append(("flow.density_diffusion", f"solver.sph.density_diffusion = {d.kind} (delta {d.delta})"))
