@@ -17,6 +17,9 @@ point folds a small ``pair`` function over them through this module.
   candidate ranges it finds first (``CellGrid.lo, .inv_cell, .ncell``, ``CellList.cell_start,
   .cell_end``; ``reach`` must be the grid's).
 
+``h`` None: the squared support (2h)^2 is ``data``'s last entry, so that the smoothing length is an
+argument of the compiled code rather than a constant in it (``interpolate.py``).
+
 ``pair`` and ``skip`` must be jitted; ``pair`` is inlined into the loop. Factories are memoised on
 their arguments, so one ``pair`` function gives one compilation per configuration.
 """
@@ -50,17 +53,20 @@ def make_gather(pair, dim: int, h: float, periodic_axis: int | None = None, peri
     point_cell, cell_segments, NSEG, separation = make_point_search(dim, periodic_axis, period, reach)
     THREE = dim == 3
     ZA = dim - 1
-    SUPP2 = (2.0 * float(h)) ** 2
+    # h None: the squared support is data's last entry (h an argument of the compiled code, not a constant)
+    RUNTIME = h is None
+    SUPP2 = 0.0 if RUNTIME else (2.0 * float(h)) ** 2
     skip = _take_all if skip is None else skip
 
     @numba.njit(cache=False, inline="always")
     def fold(own, x, y, z, segs, c, pos, acc, data):
+        supp2 = data[-1] if RUNTIME else SUPP2
         for s in range(segs.shape[1]):
             for j in range(segs[c, s, 0], segs[c, s, 1]):
                 if skip(own, j, data):
                     continue
                 dx, dy, dz, r2 = separation(x, y, z, pos, j)
-                if r2 >= SUPP2:
+                if r2 >= supp2:
                     continue
                 acc = pair(acc, own, j, dx, dy, dz, r2, data)
         return acc

@@ -42,25 +42,55 @@ from numba import prange
 from ._memo import memoize_factory
 from .gather import make_gather
 from .jit import kernel
-from .smoothing import make_kernel
+from .smoothing import _kernel_class, kernel_alpha
 
 
-@memoize_factory
 def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
                       periodic_axis: int | None = None, period: float | None = None,
                       reach: int = 1):
-    w_ker, _ = make_kernel(kernel_kind, dim, h)
+    """The three functions of the module doc for smoothing length ``h``: the compiled kernels take h's
+    constants (1/h, the kernel's normalisation, the squared support (2h)^2) as arguments, so that one compilation
+    per (dim, kernel, periodicity, reach) serves every scene (3.5 s and 4.5 s each here, which a kernel
+    per h compiled again for every new spacing)."""
+    sample, ksum, elev = _compiled(dim, kernel_kind, periodic_axis, period, reach)
+    consts = (1.0 / float(h), kernel_alpha(kernel_kind, dim, h), (2.0 * float(h)) ** 2)
+
+    def sample_points(points, pos, vel, rho, press, mass, kind, cell_start, cell_end, lo, inv_cell, ncell,
+                      kc_limit, open_min, p_out, v_out, ksum_out, solid_out):
+        sample(points, pos, vel, rho, press, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, kc_limit,
+               open_min, p_out, v_out, ksum_out, solid_out, *consts)
+
+    def kernel_sum_points(points, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, out):
+        ksum(points, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, out, *consts)
+
+    def elevation(gauges, z0, z1, dz, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell,
+                  threshold, out):
+        elev(gauges, z0, z1, dz, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, threshold,
+             out, *consts)
+
+    return sample_points, kernel_sum_points, elevation
+
+
+@memoize_factory
+def _compiled(dim: int, kernel_kind: str, periodic_axis: int | None, period: float | None, reach: int):
+    value = _kernel_class(kernel_kind).value
     THREE = dim == 3
     ZA = dim - 1
     REACH = int(reach)
-    SUPP = 2.0 * float(h)
 
     @kernel()
-    def _check_grid(inv_cell):
+    def _check_grid(inv_cell, supp2):
+        supp = math.sqrt(supp2)
         for d in range(inv_cell.shape[0]):
-            if REACH / inv_cell[d] < SUPP * (1.0 - 1e-12):
+            if REACH / inv_cell[d] < supp * (1.0 - 1e-12):
                 raise ValueError("cell size x reach < 2h: build the interpolator with the "
                                  "grid's reach")
+
+    @numba.njit(cache=False, inline="always")
+    def w_ker(r2, a):
+        """W at squared distance r2 inside the support (the gather tested it), a's last three entries
+        (1/h, alpha, (2h)^2)."""
+        return value(math.sqrt(r2) * a[-3], a[-2])
 
     @numba.njit(cache=False, inline="always")
     def solid_unless_wanted(want_solid, j, a):
@@ -70,8 +100,8 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
     def sample_pair(acc, want_solid, j, dx, dy, dz, r2, a):
         """acc = (S over the fluid, sum P W V over the fluid, S over the boundary, sum v W V over the fluid)."""
         ksum, psum, ssum, v0, v1, v2 = acc
-        vel, rho, press, mass, kind = a
-        wv = w_ker(math.sqrt(r2)) * mass[j] / rho[j]
+        vel, rho, press, mass, kind = a[0], a[1], a[2], a[3], a[4]
+        wv = w_ker(r2, a) * mass[j] / rho[j]
         if kind[j] != 0:
             return ksum, psum, ssum + wv, v0, v1, v2
         v0 += vel[j, 0] * wv
@@ -86,21 +116,20 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
 
     @numba.njit(cache=False, inline="always")
     def fluid_sum_pair(acc, own, j, dx, dy, dz, r2, a):
-        rho, mass, _ = a
-        return acc + w_ker(math.sqrt(r2)) * mass[j] / rho[j]
+        return acc + w_ker(r2, a) * a[1][j] / a[0][j]
 
-    sample_at = make_gather(sample_pair, dim, h, periodic_axis, period, reach, skip=solid_unless_wanted).fold_at
-    fluid_sum_at = make_gather(fluid_sum_pair, dim, h, periodic_axis, period, reach, skip=solid).fold_at
+    sample_at = make_gather(sample_pair, dim, None, periodic_axis, period, reach, skip=solid_unless_wanted).fold_at
+    fluid_sum_at = make_gather(fluid_sum_pair, dim, None, periodic_axis, period, reach, skip=solid).fold_at
 
     @kernel(parallel=True)
     def sample_points(points, pos, vel, rho, press, mass, kind, cell_start, cell_end, lo, inv_cell, ncell,
-                      kc_limit, open_min, p_out, v_out, ksum_out, solid_out):
-        _check_grid(inv_cell)
+                      kc_limit, open_min, p_out, v_out, ksum_out, solid_out, inv_h, alpha, supp2):
+        _check_grid(inv_cell, supp2)
         want_solid = open_min < 1.0
         for k in prange(points.shape[0]):
             ksum, psum, ssum, v0, v1, v2 = sample_at(want_solid, points[k], cell_start, cell_end, lo, inv_cell,
                                                      ncell, pos, (0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
-                                                     (vel, rho, press, mass, kind))
+                                                     (vel, rho, press, mass, kind, inv_h, alpha, supp2))
             ksum_out[k] = ksum
             solid_out[k] = ssum
             limit = kc_limit * max(1.0 - ssum, open_min) if want_solid else kc_limit
@@ -116,16 +145,17 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
                     v_out[k, d] = 0.0
 
     @kernel(parallel=True)
-    def kernel_sum_points(points, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, out):
-        _check_grid(inv_cell)
+    def kernel_sum_points(points, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell, out, inv_h,
+                          alpha, supp2):
+        _check_grid(inv_cell, supp2)
         for k in prange(points.shape[0]):
             out[k] = fluid_sum_at(0, points[k], cell_start, cell_end, lo, inv_cell, ncell, pos, 0.0,
-                                  (rho, mass, kind))
+                                  (rho, mass, kind, inv_h, alpha, supp2))
 
     @kernel(parallel=True)
     def elevation(gauges, z0, z1, dz, pos, rho, mass, kind, cell_start, cell_end, lo, inv_cell, ncell,
-                  threshold, out):
-        _check_grid(inv_cell)
+                  threshold, out, inv_h, alpha, supp2):
+        _check_grid(inv_cell, supp2)
         ng = gauges.shape[0]
         nz = 1
         for g in range(ng):
@@ -145,7 +175,8 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
             if THREE:
                 p[1] = gauges[g, 1]
             p[ZA] = z
-            ks[g, k] = fluid_sum_at(0, p, cell_start, cell_end, lo, inv_cell, ncell, pos, 0.0, (rho, mass, kind))
+            ks[g, k] = fluid_sum_at(0, p, cell_start, cell_end, lo, inv_cell, ncell, pos, 0.0,
+                                    (rho, mass, kind, inv_h, alpha, supp2))
         for g in range(ng):
             k = 0  # up to the first wet sample (the bed's own sample may read just under the threshold)
             while k < nz and ks[g, k] >= 0.0 and ks[g, k] < threshold:
