@@ -51,3 +51,32 @@ def test_two_configurations_cached_apart_load_together(tmp_path):
     for dim in (2, 3):
         assert both[dim][2] == 1                          # loaded from the cache
         assert both[dim][:2] == alone[dim][:2]            # and the same numbers, bit for bit
+
+
+PARALLEL_SCRIPT = """
+import json
+import numba
+from tsunamicase_sph.kernels.eos import make_tait
+from tsunamicase_sph.kernels.cells import make_cells
+out = {}
+for threads in (2, 1, 2):
+    numba.set_num_threads(threads)
+    press = make_tait(1000.0, 12.5)[2]
+    segs = make_cells(2)[1]
+    out[threads] = out.get(threads, []) + [[press.targetoptions.get("parallel", False),
+                                             segs.targetoptions.get("parallel", False), id(press)]]
+print(json.dumps(out))
+"""
+
+
+def test_kernels_compile_parallel_only_where_more_than_one_thread_runs(tmp_path):
+    # a factory built under one thread makes serial kernels (half the compilation, the same speed), one
+    # built under two makes parallel ones, and the memo gives each thread count its own
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path), "NUMBA_NUM_THREADS": "2"}
+    res = subprocess.run([sys.executable, "-c", PARALLEL_SCRIPT], capture_output=True, text=True, env=env, timeout=300)
+    assert res.returncode == 0, res.stderr[-2000:]
+    out = json.loads(res.stdout.strip().splitlines()[-1])
+    (p2, s2, id2), (p2b, s2b, id2b) = out["2"]
+    (p1, s1, id1), = out["1"]
+    assert (p2, s2, p2b, s2b) == (True, True, True, True) and (p1, s1) == (False, False)
+    assert id2 == id2b != id1

@@ -5,6 +5,8 @@ import functools
 
 import numpy as np
 
+from .jit import parallel_wanted
+
 
 def _freeze(v):
     if isinstance(v, np.ndarray):
@@ -23,7 +25,8 @@ def memoize_factory(fn):
 
     @functools.wraps(fn)
     def wrapper(*args, **kw):
-        key = (tuple(_freeze(a) for a in args), tuple(sorted((k, _freeze(v)) for k, v in kw.items())))
+        key = (tuple(_freeze(a) for a in args), tuple(sorted((k, _freeze(v)) for k, v in kw.items())),
+               parallel_wanted())  # a factory built for one thread compiled its kernels serial (jit.py)
         try:
             return cache[key]
         except KeyError:

@@ -75,17 +75,31 @@ class StableCache(FunctionCache):
         return (sig, codegen.magic_tuple(), self._key)
 
 
+def parallel_wanted() -> bool:
+    """Whether a kernel declared parallel is compiled so now: only where numba may run more than one
+    thread. With one (``--threads 1``, each pytest-xdist worker on 2 cores) a parallel loop runs on one
+    thread anyway, and numba's parallel passes double the compilation: the rates kernel 6.7 s against
+    3.2 s serial, the run as fast (4.45 s and 4.12-4.50 s, a dam break of 1,658 particles, 2,233 steps,
+    this 2-core machine)."""
+    return numba.get_num_threads() > 1
+
+
 def kernel(**options):
-    """``@kernel(parallel=True)``: ``numba.njit(**options)`` cached on disk under :class:`StableCache`.
+    """``@kernel(parallel=True)``: ``numba.njit(**options)`` cached on disk under :class:`StableCache`;
+    ``parallel`` only where :func:`parallel_wanted` (the factories' memo keys hold that too).
 
     The function's qualified name gets its fingerprint's digest: numba names a compiled function's
     symbols by qualified name, types and a per-process counter, so two configurations of one
     factory compiled in two processes could carry the same symbol, and loading both from the cache
-    into a third made one call the other's code (a 2-D then a 3-D run in one process crashed)."""
+    into a third made one call the other's code (a 2-D then a 3-D run in one process crashed). The
+    options are part of the digest: a serial and a parallel build of one kernel are cached apart."""
+    if options.get("parallel") and not parallel_wanted():
+        options = {**options, "parallel": False}
+
     def decorate(fn):
         if not ENABLED:
             return numba.njit(**options)(fn)
-        key = digest(fn)
+        key = hashlib.sha256(f"{digest(fn)} {sorted(options.items())!r}".encode()).hexdigest()
         fn.__qualname__ = f"{fn.__qualname__}_{key[:16]}"
         dispatcher = numba.njit(**options)(fn)
         dispatcher._cache = StableCache(fn, key)
