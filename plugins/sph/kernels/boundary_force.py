@@ -15,17 +15,17 @@ unscaled ones: the power is an upper bound of the viscous part).
     power = boundary_power(which, pos, vel, rho, mass, kind, slot, segs)
 
 ``which``: the indices of the moving boundary particles; the pressures are the Tait ones of
-``rho`` (the rate kernel's); ``power``: the rate of work on the fluid [W, W m-1 in 2-D].
+``rho`` (the rate kernel's; rho0 and B are run-time numbers, terms.py); ``power``: the rate of work on the fluid [W, W m-1 in 2-D].
 """
 from __future__ import annotations
 
 import numba
 import numpy as np
 
-from .eos import make_tait
+from .eos import tait_B
 from .gather import make_gather
 from .jit import kernel
-from .terms import Arrays, Own, TermContext, chain, make_pair_record
+from .terms import P_ETA2, P_H, Arrays, Own, TermContext, chain, make_pair_record, support2
 
 
 def compose_boundary_force(ctx: TermContext, terms, periodic_axis=None, period=None):
@@ -33,7 +33,11 @@ def compose_boundary_force(ctx: TermContext, terms, periodic_axis=None, period=N
     force_terms = chain(own_terms, "force", ctx.dim)
     pair_of = make_pair_record(ctx)
     THREE, ZA, DIM = ctx.three, ctx.za, ctx.dim
-    pressure = make_tait(ctx.rho0, ctx.c0, ctx.gamma)[0]
+    INV_RHO0 = ctx.param("inv_rho0", 1.0 / ctx.rho0)
+    B = ctx.param("tait_B", tait_B(ctx.rho0, ctx.c0, ctx.gamma))
+    GAMMA = float(ctx.gamma)
+    SEVEN = GAMMA == 7.0  # the Tait pressure as eos.make_tait computes it
+    prm = ctx.prm()
 
     @numba.njit(cache=False, inline="always")
     def fluid_only(o, j, a):
@@ -43,26 +47,35 @@ def compose_boundary_force(ctx: TermContext, terms, periodic_axis=None, period=N
     def pair(acc, o, j, dx, dy, dz, r2, a):
         return force_terms(acc, o, pair_of(o, j, dx, dy, dz, r2, a), a)
 
-    fold = make_gather(pair, DIM, ctx.h, periodic_axis, period, skip=fluid_only).fold
+    fold = make_gather(pair, DIM, None, periodic_axis, period, skip=fluid_only, support=support2).fold
 
     @kernel()
-    def boundary_power(which, pos, vel, rho, mass, kind, slot, segs):
+    def boundary_power_of(which, pos, vel, rho, mass, kind, slot, segs, prm):
         n = pos.shape[0]
         prho2 = np.empty(n)
         vol = np.empty(n)
         for i in range(n):
             r = rho[i]
-            prho2[i] = pressure(r) / (r * r)
+            x = r * prm[INV_RHO0]
+            if SEVEN:
+                x2 = x * x
+                p = prm[B] * (x2 * x2 * x2 * x - 1.0)
+            else:
+                p = prm[B] * (x ** GAMMA - 1.0)
+            prho2[i] = p / (r * r)
             vol[i] = mass[i] / r
-        a = Arrays(pos, vel, rho, mass, kind, prho2, vol, np.empty((1, 1)))
+        a = Arrays(pos, vel, rho, mass, kind, prho2, vol, np.empty((1, 1)), prm)
         power = 0.0
         for b in which:
             vy = vel[b, 1] if THREE else 0.0
-            o = Own(b, vel[b, 0], vy, vel[b, ZA], rho[b], prho2[b])
+            o = Own(b, vel[b, 0], vy, vel[b, ZA], rho[b], prho2[b], prm[P_H], prm[P_ETA2])
             ax, ay, az = fold(o, pos[b, 0], pos[b, 1] if THREE else 0.0, pos[b, ZA], segs, slot[b], pos,
                               (0.0, 0.0, 0.0), a)
             # the force on the fluid from b is -m_b a_b; its power -m_b a_b . v_b
             power -= mass[b] * (ax * vel[b, 0] + az * vel[b, ZA] + (ay * vy if THREE else 0.0))
         return power
+
+    def boundary_power(which, pos, vel, rho, mass, kind, slot, segs):
+        return boundary_power_of(which, pos, vel, rho, mass, kind, slot, segs, prm)
 
     return boundary_power

@@ -29,7 +29,6 @@ def make_continuity(ctx: TermContext) -> Term:
 
 def make_boundary_continuity(ctx: TermContext):
     THREE, ZA = ctx.three, ctx.za
-    H, ETA2 = float(ctx.h), ctx.eta2
     f_ker = ctx.f
 
     @numba.njit(cache=False, inline="always")
@@ -41,12 +40,12 @@ def make_boundary_continuity(ctx: TermContext):
     @numba.njit(cache=False, inline="always")
     def pair(acc, o, j, dx, dy, dz, r2, a):
         dr, mumax = acc
-        fr = f_ker(math.sqrt(r2))
+        fr = f_ker(math.sqrt(r2), a.prm)
         dot = (o.vx - a.vel[j, 0]) * dx + (o.vz - a.vel[j, ZA]) * dz
         if THREE:
             dot += (o.vy - a.vel[j, 1]) * dy
         dr += a.mass[j] * dot * fr
-        m_ab = H * abs(dot) / (r2 + ETA2)
+        m_ab = o.h * abs(dot) / (r2 + o.eta2)
         if m_ab > mumax:
             mumax = m_ab
         return dr, mumax

@@ -25,7 +25,6 @@ from __future__ import annotations
 import numba
 
 from .eos import tait_B
-from .jit import kernel
 from .terms import Term, TermContext
 
 DIFFUSION: dict = {}
@@ -46,55 +45,56 @@ def make_diffusion(ctx: TermContext, kind: str, delta: float, g: float) -> Term:
 
 @diffusion("molteni")
 def _molteni(ctx, delta, g):
-    D2HC = 2.0 * delta * float(ctx.h) * float(ctx.c0)
+    D2HC = ctx.param("2_delta_h_c0", 2.0 * delta * float(ctx.h) * float(ctx.c0))
 
     @ctx.jit
     def molteni(o, p, a):
-        return D2HC * (o.rho - a.rho[p.j]) * p.fr * p.r2 * p.inv_r2e * a.vol[p.j]
+        return a.prm[D2HC] * (o.rho - a.rho[p.j]) * p.fr * p.r2 * p.inv_r2e * a.vol[p.j]
 
     return molteni
 
 
 @diffusion("fourtakas")
 def _fourtakas(ctx, delta, g):
-    D2HC = 2.0 * delta * float(ctx.h) * float(ctx.c0)
-    RHO0 = float(ctx.rho0)
-    DDTGZ = RHO0 * abs(g) / tait_B(RHO0, float(ctx.c0), float(ctx.gamma))
+    D2HC = ctx.param("2_delta_h_c0", 2.0 * delta * float(ctx.h) * float(ctx.c0))
+    RHO0 = ctx.param("rho0", ctx.rho0)
+    DDTGZ = ctx.param("rho0_g_over_B", float(ctx.rho0) * abs(g) / tait_B(float(ctx.rho0), float(ctx.c0),
+                                                                          float(ctx.gamma)))
     INV_GAMMA = 1.0 / float(ctx.gamma)
     T2 = INV_GAMMA * (INV_GAMMA - 1.0) / 2.0
     T3 = T2 * (INV_GAMMA - 2.0) / 3.0
     T4 = T3 * (INV_GAMMA - 3.0) / 4.0
 
-    @kernel()
-    def hydro_drho(dz):
+    @numba.njit(cache=False, inline="always")  # of scalars: terms.runtime_kernel says why
+    def hydro_drho(dz, ddtgz, rho0):
         # rho0 [(1 + x)^(1/gamma) - 1], x = rho0 |g| dz / B
-        x = DDTGZ * dz
+        x = ddtgz * dz
         if abs(x) < 0.05:
-            return RHO0 * x * (INV_GAMMA + x * (T2 + x * (T3 + x * T4)))
-        return RHO0 * ((1.0 + x) ** INV_GAMMA - 1.0)
+            return rho0 * x * (INV_GAMMA + x * (T2 + x * (T3 + x * T4)))
+        return rho0 * ((1.0 + x) ** INV_GAMMA - 1.0)
 
     @ctx.jit
     def fourtakas(o, p, a):
-        drh = (a.rho[p.j] - o.rho) - hydro_drho(p.dz)
-        return -(D2HC * drh * p.fr * p.r2 * p.inv_r2e * a.vol[p.j])
+        drh = (a.rho[p.j] - o.rho) - hydro_drho(p.dz, a.prm[DDTGZ], a.prm[RHO0])
+        return -(a.prm[D2HC] * drh * p.fr * p.r2 * p.inv_r2e * a.vol[p.j])
 
     return fourtakas
 
 
 @diffusion("fourtakas_pair")
 def _fourtakas_pair(ctx, delta, g):
-    D2HC = 2.0 * delta * float(ctx.h) * float(ctx.c0)
-    RHO0 = float(ctx.rho0)
-    INV_RHO0 = 1.0 / RHO0
+    D2HC = ctx.param("2_delta_h_c0", 2.0 * delta * float(ctx.h) * float(ctx.c0))
+    rho0 = float(ctx.rho0)
+    INV_RHO0 = ctx.param("inv_rho0", 1.0 / rho0)
     GAMMA = float(ctx.gamma)
     SEVEN = GAMMA == 7.0
     # rho0 |g| / c0^2 = rho0 (rho0 |g| / B) / gamma: the hydrostatic density gradient at rho0
-    HYD = RHO0 * (RHO0 * abs(g) / tait_B(RHO0, float(ctx.c0), GAMMA)) / GAMMA
+    HYD = ctx.param("rho0_g_over_c0_2", rho0 * (rho0 * abs(g) / tait_B(rho0, float(ctx.c0), GAMMA)) / GAMMA)
 
-    @numba.njit(cache=False, inline="always")
-    def inv_c2_ratio(rho):
+    @numba.njit(cache=False, inline="always")  # of scalars: terms.runtime_kernel says why
+    def inv_c2_ratio(rho, inv_rho0):
         # c0^2 / c^2(rho) = (rho / rho0)^(1 - gamma)
-        r = rho * INV_RHO0
+        r = rho * inv_rho0
         if SEVEN:
             r2 = r * r
             return 1.0 / (r2 * r2 * r2)
@@ -103,7 +103,7 @@ def _fourtakas_pair(ctx, delta, g):
     @ctx.jit
     def fourtakas_pair(o, p, a):
         rb = a.rho[p.j]
-        drh = (rb - o.rho) - HYD * p.dz * inv_c2_ratio(0.5 * (o.rho + rb))
-        return -(D2HC * drh * p.fr * p.r2 * p.inv_r2e * a.vol[p.j])
+        drh = (rb - o.rho) - a.prm[HYD] * p.dz * inv_c2_ratio(0.5 * (o.rho + rb), a.prm[INV_RHO0])
+        return -(a.prm[D2HC] * drh * p.fr * p.r2 * p.inv_r2e * a.vol[p.j])
 
     return fourtakas_pair

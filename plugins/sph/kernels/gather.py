@@ -1,7 +1,7 @@
 """The neighbour loop, written once: every kernel that sums over the particles near a particle or a
 point folds a small ``pair`` function over them through this module.
 
-``make_gather(pair, dim, h, periodic_axis=None, period=None, reach=1, skip=None)`` returns a
+``make_gather(pair, dim, h, periodic_axis=None, period=None, reach=1, skip=None, support=None)`` returns a
 :class:`Gather` of two jitted functions:
 
 * ``fold(own, x, y, z, segs, c, pos, acc, data) -> acc``: ``acc = pair(acc, own, j, dx, dy, dz, r2,
@@ -17,8 +17,9 @@ point folds a small ``pair`` function over them through this module.
   candidate ranges it finds first (``CellGrid.lo, .inv_cell, .ncell``, ``CellList.cell_start,
   .cell_end``; ``reach`` must be the grid's).
 
-``h`` None: the squared support (2h)^2 is ``data``'s last entry, so that the smoothing length is an
-argument of the compiled code rather than a constant in it (``interpolate.py``).
+``h`` None: the squared support (2h)^2 is ``support(data)``, a jitted function of the data, so that the
+smoothing length is an argument of the compiled code rather than a constant in it (``interpolate.py``,
+``rates.py``).
 
 ``pair`` and ``skip`` must be jitted; ``pair`` is inlined into the loop. Factories are memoised on
 their arguments, so one ``pair`` function gives one compilation per configuration.
@@ -47,20 +48,28 @@ def _take_all(own, j, data):
     return False
 
 
+@numba.njit(cache=False, inline="always")
+def _no_support(data):
+    return 0.0
+
+
 @memoize_factory
 def make_gather(pair, dim: int, h: float, periodic_axis: int | None = None, period: float | None = None,
-                reach: int = 1, skip=None) -> Gather:
+                reach: int = 1, skip=None, support=None) -> Gather:
     point_cell, cell_segments, NSEG, separation = make_point_search(dim, periodic_axis, period, reach)
     THREE = dim == 3
     ZA = dim - 1
-    # h None: the squared support is data's last entry (h an argument of the compiled code, not a constant)
+    # h None: the squared support is support(data) (h an argument of the compiled code, not a constant)
+    if (h is None) != (support is not None):
+        raise ValueError("give either h or, for a support read at run time, support(data)")
     RUNTIME = h is None
     SUPP2 = 0.0 if RUNTIME else (2.0 * float(h)) ** 2
+    support = _no_support if support is None else support
     skip = _take_all if skip is None else skip
 
     @numba.njit(cache=False, inline="always")
     def fold(own, x, y, z, segs, c, pos, acc, data):
-        supp2 = data[-1] if RUNTIME else SUPP2
+        supp2 = support(data) if RUNTIME else SUPP2
         for s in range(segs.shape[1]):
             for j in range(segs[c, s, 0], segs[c, s, 1]):
                 if skip(own, j, data):

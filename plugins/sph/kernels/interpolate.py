@@ -42,7 +42,13 @@ from numba import prange
 from ._memo import memoize_factory
 from .gather import make_gather
 from .jit import kernel
-from .smoothing import _kernel_class, kernel_alpha
+from .smoothing import kernel_class, kernel_alpha
+
+
+@numba.njit(cache=False, inline="always")
+def _last(a):
+    """The squared support (2h)^2: the data tuple's last entry."""
+    return a[-1]
 
 
 def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
@@ -73,7 +79,7 @@ def make_interpolator(dim: int, kernel_kind: str = "wendland", h: float = 1.0,
 
 @memoize_factory
 def _compiled(dim: int, kernel_kind: str, periodic_axis: int | None, period: float | None, reach: int):
-    value = _kernel_class(kernel_kind).value
+    value = kernel_class(kernel_kind).value
     THREE = dim == 3
     ZA = dim - 1
     REACH = int(reach)
@@ -118,8 +124,10 @@ def _compiled(dim: int, kernel_kind: str, periodic_axis: int | None, period: flo
     def fluid_sum_pair(acc, own, j, dx, dy, dz, r2, a):
         return acc + w_ker(r2, a) * a[1][j] / a[0][j]
 
-    sample_at = make_gather(sample_pair, dim, None, periodic_axis, period, reach, skip=solid_unless_wanted).fold_at
-    fluid_sum_at = make_gather(fluid_sum_pair, dim, None, periodic_axis, period, reach, skip=solid).fold_at
+    sample_at = make_gather(sample_pair, dim, None, periodic_axis, period, reach, skip=solid_unless_wanted,
+                            support=_last).fold_at
+    fluid_sum_at = make_gather(fluid_sum_pair, dim, None, periodic_axis, period, reach, skip=solid,
+                               support=_last).fold_at
 
     @kernel(parallel=True)
     def sample_points(points, pos, vel, rho, press, mass, kind, cell_start, cell_end, lo, inv_cell, ncell,

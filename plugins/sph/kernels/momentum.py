@@ -30,14 +30,15 @@ def make_pressure_gradient(ctx: TermContext, extras=()) -> Term:
 def make_tensile(ctx: TermContext, eps: float) -> Term:
     if eps < 0.0 or ctx.dp is None:
         raise ValueError("tensile needs an epsilon >= 0 and dp")
-    EPS_T = float(eps)
-    INV_WDP = 1.0 / kernel_at_dp(ctx)
+    EPS_T = ctx.param("tensile_eps", eps)
+    INV_WDP = ctx.param("inv_w_dp", 1.0 / kernel_at_dp(ctx))
     w_ker = ctx.w
 
     @ctx.jit
     def tensile(o, p, a):
-        fw = w_ker(p.r) * INV_WDP
+        fw = w_ker(p.r, a.prm) * a.prm[INV_WDP]
         fw *= fw
-        return (EPS_T * max(-o.prho2, 0.0) + EPS_T * max(-a.prho2[p.j], 0.0)) * fw * fw
+        eps = a.prm[EPS_T]
+        return (eps * max(-o.prho2, 0.0) + eps * max(-a.prho2[p.j], 0.0)) * fw * fw
 
     return Term("tensile", "pressure", tensile)

@@ -49,8 +49,7 @@ from .gather import make_gather
 from .jit import kernel
 from .momentum import make_pressure_gradient, make_tensile
 from .riemann import make_riemann_continuity, make_riemann_pressure
-from .smoothing import make_kernel
-from .terms import Arrays, Own, TermContext, chain, has_slot, make_pair_record
+from .terms import P_ETA2, P_H, Arrays, Own, TermContext, chain, has_slot, make_pair_record, support2
 from .viscosity import make_artificial_viscosity, make_laminar, make_sps
 from .xsph import make_xsph
 
@@ -118,13 +117,13 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
         raise ValueError("dim must be 2 or 3")
     if periodic_axis is not None and period is None:
         raise ValueError("periodic_axis needs period")
-    w_ker, f_ker = make_kernel(kernel_kind, dim, h)
-    ctx = TermContext(dim, float(h), float(c0), float(rho0), float(gamma), dp, w_ker, f_ker)
+    ctx = TermContext.for_run(dim, kernel_kind, float(h), float(c0), float(rho0), float(gamma), dp)
     gvec = _gravity_vector(gravity, dim)
     terms = rate_terms(ctx, gvec=gvec, alpha=alpha, sps=sps, nu=nu, cs_smag=cs_smag, blin=blin,
                        diffusion=diffusion, delta=delta, xsph=xsph, periodic_axis=periodic_axis, period=period,
                        visc_bound=visc_bound, tensile=tensile, riemann=riemann)
-    rates = compose_rates(ctx, terms, gvec, xsph_eps=xsph, periodic_axis=periodic_axis, period=period)
+    rates = RateFunction(compose_rates(ctx, terms, gvec, xsph_eps=xsph, periodic_axis=periodic_axis, period=period),
+                         ctx.prm())
     # the reaction of the same terms on moving boundary particles (the work of a paddle): built, and
     # compiled, only when a run with a moving boundary asks for it
     rates.boundary_power = functools.cache(lambda: compose_boundary_force(ctx, terms, periodic_axis, period))
@@ -135,8 +134,26 @@ def make_rates(dim: int, kernel_kind: str = "wendland", h: float = 1.0, *, rho0:
     return rates
 
 
+class RateFunction:
+    """``rates(pos, vel, rho, press, mass, kind, slot, segs, acc, drho, mu, xsph)`` of the module doc: the
+    compiled kernel (``.kernel``, which takes the run's numbers ``prm`` as a last argument, terms.py) with
+    this run's numbers bound. ``stats`` are the kernel's compilation statistics."""
+
+    def __init__(self, kernel, prm):
+        self.kernel = kernel
+        self.prm = prm
+
+    def __call__(self, pos, vel, rho, press, mass, kind, slot, segs, acc, drho, mu, xsph):
+        self.kernel(pos, vel, rho, press, mass, kind, slot, segs, acc, drho, mu, xsph, self.prm)
+
+    @property
+    def stats(self):
+        return self.kernel.stats
+
+
 def compose_rates(ctx: TermContext, terms, gvec, *, xsph_eps=None, periodic_axis=None, period=None):
-    """The parallel rate kernel of ``terms`` (see the module doc for its arguments)."""
+    """The parallel rate kernel of ``terms`` (see the module doc for its arguments; ``prm``, the run's
+    numbers, follows them)."""
     pre = [t for t in terms if t.prepass is not None]
     if len(pre) > 1:
         raise ValueError(f"at most one term may have a prepass, got {[t.name for t in pre]}")
@@ -144,12 +161,11 @@ def compose_rates(ctx: TermContext, terms, gvec, *, xsph_eps=None, periodic_axis
     HAS_PRE = PREPASS is not None
     NAUX = pre[0].aux_width if pre else 1
     DIM, THREE, ZA = ctx.dim, ctx.three, ctx.za
-    H = ctx.h
-    GX = float(gvec[0])
-    GY = float(gvec[1]) if THREE else 0.0
-    GZ = float(gvec[ZA])
+    GX = ctx.param("gx", float(gvec[0]))
+    GY = ctx.param("gy", float(gvec[1]) if THREE else 0.0)
+    GZ = ctx.param("gz", float(gvec[ZA]))
     XSPH = has_slot(terms, "xsph")
-    EPS = float(xsph_eps) if XSPH else 0.0
+    EPS = ctx.param("xsph_eps", float(xsph_eps) if XSPH else 0.0)
     drho_terms = chain(terms, "drho")
     force_terms = chain(terms, "force", DIM)
     xsph_terms = chain(terms, "xsph", DIM)
@@ -161,23 +177,24 @@ def compose_rates(ctx: TermContext, terms, gvec, *, xsph_eps=None, periodic_axis
         dr, mumax, ax, ay, az, sx, sy, sz = acc
         p = pair_of(o, j, dx, dy, dz, r2, a)
         dr = drho_terms(dr, o, p, a)
-        m_ab = H * abs(p.dot_rr2)
+        m_ab = o.h * abs(p.dot_rr2)
         if m_ab > mumax:
             mumax = m_ab
         ax, ay, az = force_terms((ax, ay, az), o, p, a)
         sx, sy, sz = xsph_terms((sx, sy, sz), o, p, a)
         return dr, mumax, ax, ay, az, sx, sy, sz
 
-    fluid = make_gather(fluid_pair, ctx.dim, ctx.h, periodic_axis, period).fold
+    fluid = make_gather(fluid_pair, ctx.dim, None, periodic_axis, period, support=support2).fold
     skip_fixed, boundary_pair = make_boundary_continuity(ctx)
-    boundary = make_gather(boundary_pair, ctx.dim, ctx.h, periodic_axis, period, skip=skip_fixed).fold
+    boundary = make_gather(boundary_pair, ctx.dim, None, periodic_axis, period, skip=skip_fixed,
+                           support=support2).fold
 
     @kernel(parallel=True)
-    def rates(pos, vel, rho, press, mass, kind, slot, segs, acc, drho, mu, xsph_out):
+    def rates(pos, vel, rho, press, mass, kind, slot, segs, acc, drho, mu, xsph_out, prm):
         n = pos.shape[0]
         if HAS_PRE:
             aux = np.empty((n, NAUX))
-            PREPASS(pos, vel, rho, mass, kind, slot, segs, aux)
+            PREPASS(pos, vel, rho, mass, kind, slot, segs, aux, prm)
         else:
             aux = np.empty((1, NAUX))
         # per-particle P/rho^2 and volume m/rho: one division each instead of one per pair
@@ -187,12 +204,13 @@ def compose_rates(ctx: TermContext, terms, gvec, *, xsph_eps=None, periodic_axis
             r_i = rho[i]
             prho2[i] = press[i] / (r_i * r_i)
             vol[i] = mass[i] / r_i
-        a = Arrays(pos, vel, rho, mass, kind, prho2, vol, aux)
+        a = Arrays(pos, vel, rho, mass, kind, prho2, vol, aux, prm)
+        gx, gy, gz, eps, h, eta2 = prm[GX], prm[GY], prm[GZ], prm[EPS], prm[P_H], prm[P_ETA2]
         for i in prange(n):
             xi = pos[i, 0]
             zi = pos[i, ZA]
             yi = pos[i, 1] if THREE else 0.0
-            o = Own(i, vel[i, 0], vel[i, 1] if THREE else 0.0, vel[i, ZA], rho[i], prho2[i])
+            o = Own(i, vel[i, 0], vel[i, 1] if THREE else 0.0, vel[i, ZA], rho[i], prho2[i], h, eta2)
             if kind[i] != 0:
                 dr, mumax = boundary(o, xi, yi, zi, segs, slot[i], pos, (0.0, 0.0), a)
                 drho[i] = dr
@@ -207,14 +225,14 @@ def compose_rates(ctx: TermContext, terms, gvec, *, xsph_eps=None, periodic_axis
                                                       (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0), a)
             drho[i] = dr
             mu[i] = mumax
-            acc[i, 0] = ax + GX
-            acc[i, ZA] = az + GZ
+            acc[i, 0] = ax + gx
+            acc[i, ZA] = az + gz
             if THREE:
-                acc[i, 1] = ay + GY
+                acc[i, 1] = ay + gy
             if XSPH:
-                xsph_out[i, 0] = EPS * sx
-                xsph_out[i, ZA] = EPS * sz
+                xsph_out[i, 0] = eps * sx
+                xsph_out[i, ZA] = eps * sz
                 if THREE:
-                    xsph_out[i, 1] = EPS * sy
+                    xsph_out[i, 1] = eps * sy
 
     return rates

@@ -32,18 +32,19 @@ from .terms import Term, TermContext, chain
 def make_riemann_pressure(ctx: TermContext, eta: float, extras=()) -> Term:
     if eta <= 0.0:
         raise ValueError("the Riemann limiter eta must be > 0")
-    ETA, C0 = float(eta), float(ctx.c0)
+    ETA, C0 = ctx.param("riemann_eta", eta), ctx.param("c0", ctx.c0)
     more = chain(extras, "pressure")
 
     @ctx.jit
     def riemann_pressure(o, p, a):
+        eta, c0 = a.prm[ETA], a.prm[C0]  # read before any return (terms.runtime_kernel says why)
         if p.r == 0.0:
             return 0.0, 0.0, 0.0
         rb = a.rho[p.j]
         pa = o.prho2 * o.rho * o.rho
         pb = a.prho2[p.j] * rb * rb
         du = -p.dot / p.r
-        beta = min(max(ETA * du, 0.0), C0)
+        beta = min(max(eta * du, 0.0), c0)
         pstar = 0.5 * (pa + pb) + 0.25 * beta * (o.rho + rb) * du
         p_ab = more(2.0 * pstar / (o.rho * rb), o, p, a)
         fac = -a.mass[p.j] * p_ab * p.fr
@@ -53,13 +54,13 @@ def make_riemann_pressure(ctx: TermContext, eta: float, extras=()) -> Term:
 
 
 def make_riemann_continuity(ctx: TermContext, g: float, hydrostatic: bool = True) -> Term:
-    C0 = float(ctx.c0)
-    RHO0G = float(ctx.rho0) * abs(float(g)) if hydrostatic else 0.0
+    C0 = ctx.param("c0", ctx.c0)
+    RHO0G = ctx.param("riemann_rho0_g", float(ctx.rho0) * abs(float(g)) if hydrostatic else 0.0)
 
     @ctx.jit
     def riemann_continuity(o, p, a):
         rb = a.rho[p.j]
-        dp = a.prho2[p.j] * rb * rb - o.prho2 * o.rho * o.rho - RHO0G * p.dz
-        return o.rho * a.vol[p.j] * p.fr * (p.dot - 2.0 * dp * p.r / ((o.rho + rb) * C0))
+        dp = a.prho2[p.j] * rb * rb - o.prho2 * o.rho * o.rho - a.prm[RHO0G] * p.dz
+        return o.rho * a.vol[p.j] * p.fr * (p.dot - 2.0 * dp * p.r / ((o.rho + rb) * a.prm[C0]))
 
     return Term("riemann_continuity", "drho", riemann_continuity)

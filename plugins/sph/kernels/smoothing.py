@@ -102,7 +102,7 @@ class CubicSpline(SmoothingKernel):
 KINDS = tuple(KERNELS)
 
 
-def _kernel_class(kind: str) -> type[SmoothingKernel]:
+def kernel_class(kind: str) -> type[SmoothingKernel]:
     if kind not in KERNELS:
         raise ValueError(f"unknown kernel {kind!r}; expected one of {KINDS}")
     return KERNELS[kind]
@@ -112,7 +112,7 @@ def kernel_alpha(kind: str, dim: int, h: float) -> float:
     """The normalisation constant alpha_D of the kernel."""
     if dim not in (2, 3):
         raise ValueError(f"dim must be 2 or 3, not {dim!r}")
-    return _kernel_class(kind).alpha(dim, h)
+    return kernel_class(kind).alpha(dim, h)
 
 
 def kernel_support(h: float) -> float:
@@ -126,7 +126,7 @@ def make_kernel(kind: str = "wendland", dim: int = 2, h: float = 1.0):
 
     ``r`` is a float64 distance >= 0; both return 0 for ``r >= 2h``. ``f`` is finite at r = 0.
     """
-    cls = _kernel_class(kind)
+    cls = kernel_class(kind)
     alpha = kernel_alpha(kind, dim, h)
     h = float(h)
     inv_h = 1.0 / h

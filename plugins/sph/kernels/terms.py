@@ -8,14 +8,25 @@ term that is off is never compiled and one that is on costs what its own arithme
 The records a contribution reads (namedtuples, by attribute):
 
 * ``o`` (:data:`Own`): the particle a of the sum: ``i``, its velocity ``vx, vy, vz`` (vy = 0 in
-  2-D), density ``rho`` and ``prho2`` = P_a / rho_a^2;
+  2-D), density ``rho`` and ``prho2`` = P_a / rho_a^2; and the two run's numbers every pair reads,
+  ``h`` and ``eta2`` = 0.01 h^2 (read from ``prm`` once per particle: read per pair, they made the
+  Riemann configuration's kernel 1.6 times slower);
 * ``p`` (:data:`Pair`): the neighbour ``j`` (b) and what every term of the pair shares:
   r_ab = (dx, dy, dz), ``r2`` = |r_ab|^2, ``r``, ``fr`` = (dW/dr)/r (so grad_a W_ab = fr r_ab),
   v_ab = (dvx, dvy, dvz), ``dot`` = v_ab . r_ab, ``inv_r2e`` = 1/(r^2 + eta^2) and ``dot_rr2`` =
   dot inv_r2e;
 * ``a`` (:data:`Arrays`): the particle arrays ``pos, vel, rho, mass, kind``, the per-particle
-  ``prho2`` and ``vol`` = m/rho, and ``aux`` (N, k), the array a term's ``prepass`` filled (the
-  SPS stress), or (1, k) unused.
+  ``prho2`` and ``vol`` = m/rho, ``aux`` (N, k), the array a term's ``prepass`` filled (the
+  SPS stress), or (1, k) unused, and ``prm``, the run's numbers (below).
+
+**The run's numbers are arguments, not constants.** A number a closure holds is a constant of the
+compiled code, and a kernel that held h or c0 was compiled again for every scene (6.7 s, the rates;
+docs/sph.md, "Compilation"). A term registers each number it needs with ``K = ctx.param(name, value)``
+at build time and reads ``a.prm[K]`` in its contribution; the composer passes ``prm`` (``ctx.values``,
+in registration order) with the arrays. The kernel functions ``ctx.w(r, prm)`` and ``ctx.f(r, prm)`` read
+1/h and their normalisation from the first slots (``P_INV_H``, ``P_W_ALPHA``, ``P_F_C``); ``P_SUPP2``
+(2h)^2, ``P_H`` h and ``P_ETA2`` 0.01 h^2 follow. Flags that change which code runs (2-D or 3-D, a
+scaled wall factor, gamma = 7) stay compile-time: they are the configuration, compiled once each.
 
 Slots (one accumulator each; contributions are added in the order the terms are listed):
 
@@ -36,10 +47,16 @@ from dataclasses import dataclass, field
 from typing import Callable
 
 import numba
+import numpy as np
 
-Own = namedtuple("Own", "i vx vy vz rho prho2")
+from .smoothing import kernel_alpha, kernel_class
+
+Own = namedtuple("Own", "i vx vy vz rho prho2 h eta2")
 Pair = namedtuple("Pair", "j dx dy dz r2 r fr dvx dvy dvz dot inv_r2e dot_rr2")
-Arrays = namedtuple("Arrays", "pos vel rho mass kind prho2 vol aux")
+Arrays = namedtuple("Arrays", "pos vel rho mass kind prho2 vol aux prm")
+
+# the slots every rate function's ``prm`` starts with (``TermContext.for_run``)
+P_INV_H, P_W_ALPHA, P_F_C, P_SUPP2, P_H, P_ETA2 = range(6)
 
 SLOTS = ("pressure", "force", "drho", "xsph")
 VECTOR_SLOTS = ("force", "xsph")
@@ -50,9 +67,52 @@ def cpu_jit(fn):
     return numba.njit(cache=False, inline="always")(fn)
 
 
+def runtime_kernel(kind: str):
+    """``(w(r, prm), f(r, prm))``: the kernel ``kind``'s W and (dW/dr)/r with 1/h and the normalisations
+    read from ``prm`` (slots ``P_INV_H``, ``P_W_ALPHA``, ``P_F_C``); 0 outside the support.
+
+    Not inlined by numba (LLVM inlines them): inlined into the pair loop at numba's level, a function
+    of an array made the rate kernel 9 times slower (59 ms against 6.5 ms for 9,384 particles, one
+    thread), left to LLVM it runs as fast as with the constants compiled in (5.5 ms)."""
+    cls = kernel_class(kind)
+    value, gradient = cls.value, cls.gradient
+
+    @numba.njit(cache=False, inline="always")
+    def w_of(r, inv_h, c):
+        q = r * inv_h
+        if q >= 2.0:
+            return 0.0
+        return value(q, c)
+
+    @numba.njit(cache=False, inline="always")
+    def f_of(r, inv_h, c):
+        q = r * inv_h
+        if q >= 2.0:
+            return 0.0
+        return gradient(q, c)
+
+    @numba.njit(cache=False, inline="always")
+    def w(r, prm):
+        return w_of(r, prm[P_INV_H], prm[P_W_ALPHA])
+
+    @numba.njit(cache=False, inline="always")
+    def f(r, prm):
+        return f_of(r, prm[P_INV_H], prm[P_F_C])
+
+    return w, f
+
+
+@numba.njit(cache=False, inline="always")
+def support2(a):
+    """The squared support (2h)^2 of a rate function's arrays: the gathers' runtime support test."""
+    return a.prm[P_SUPP2]
+
+
 @dataclass(frozen=True)
 class TermContext:
-    """The constants every term may read; built once per rate function (``rates.make_rates``)."""
+    """What every term may read when it is built (``rates.make_rates``): the run's numbers (h, c0, rho0,
+    gamma, dp) for the Python-side arithmetic of the numbers it registers with :meth:`param`, and the
+    runtime kernel functions ``w(r, prm)``, ``f(r, prm)``. Build it with :meth:`for_run`."""
 
     dim: int
     h: float
@@ -60,9 +120,35 @@ class TermContext:
     rho0: float
     gamma: float
     dp: float | None
-    w: Callable          # jitted W(r)
-    f: Callable          # jitted (dW/dr)/r
+    kernel_kind: str
+    w: Callable          # jitted W(r, prm)
+    f: Callable          # jitted (dW/dr)/r (r, prm)
     jit: Callable = field(default=cpu_jit)
+    values: dict = field(default_factory=dict)  # name -> value, in slot order: the rate function's prm
+
+    @classmethod
+    def for_run(cls, dim, kind, h, c0, rho0, gamma, dp):
+        w, f = runtime_kernel(kind)
+        ctx = cls(dim, float(h), float(c0), float(rho0), float(gamma), dp, kind, w, f)
+        k = kernel_class(kind)
+        alpha = kernel_alpha(kind, dim, h)
+        for name, v in (("inv_h", 1.0 / h), ("w_alpha", alpha), ("f_c", k.grad_coefficient(alpha, 1.0 / (h * h))),
+                        ("supp2", (2.0 * h) ** 2), ("h", h), ("eta2", ctx.eta2)):
+            ctx.param(name, v)
+        return ctx
+
+    def param(self, name: str, value: float) -> int:
+        """The slot of ``prm`` that holds ``value`` (registered once per name; a second registration
+        must give the same value)."""
+        if name in self.values:
+            if float(self.values[name]) != float(value):
+                raise ValueError(f"parameter {name} registered twice with {self.values[name]} and {value}")
+        else:
+            self.values[name] = float(value)
+        return list(self.values).index(name)
+
+    def prm(self) -> np.ndarray:
+        return np.array(list(self.values.values()), np.float64)
 
     @property
     def three(self) -> bool:
@@ -156,13 +242,13 @@ def chain(terms, slot: str, dim: int = 3):
 def make_pair_record(ctx: TermContext):
     """``pair_of(o, j, dx, dy, dz, r2, a) -> Pair``: what every term of the pair (a = ``o``, b = ``j``)
     shares, computed once per pair (see :data:`Pair`)."""
-    THREE, ZA, ETA2 = ctx.three, ctx.za, ctx.eta2
+    THREE, ZA = ctx.three, ctx.za
     f_ker = ctx.f
 
     @numba.njit(cache=False, inline="always")
     def pair_of(o, j, dx, dy, dz, r2, a):
         r = math.sqrt(r2)
-        fr = f_ker(r)
+        fr = f_ker(r, a.prm)
         dvx = o.vx - a.vel[j, 0]
         dvz = o.vz - a.vel[j, ZA]
         dot = dvx * dx + dvz * dz
@@ -170,7 +256,7 @@ def make_pair_record(ctx: TermContext):
         if THREE:
             dvy = o.vy - a.vel[j, 1]
             dot += dvy * dy
-        inv_r2e = 1.0 / (r2 + ETA2)
+        inv_r2e = 1.0 / (r2 + o.eta2)
         return Pair(j, dx, dy, dz, r2, r, fr, dvx, dvy, dvz, dot, inv_r2e, dot * inv_r2e)
 
     return pair_of
@@ -182,5 +268,5 @@ def has_slot(terms, slot: str) -> bool:
 
 def kernel_at_dp(ctx: TermContext) -> float:
     """W(dp): the kernel at the particle spacing (the artificial pressure's reference)."""
-    return float(ctx.w(float(ctx.dp)))
+    return float(ctx.w(float(ctx.dp), ctx.prm()))
 

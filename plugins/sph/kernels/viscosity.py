@@ -22,45 +22,45 @@ from numba import prange
 
 from .gather import make_gather
 from .jit import kernel
-from .terms import Term, TermContext
+from .terms import P_SUPP2, Term, TermContext
 
 
 def _wall_factor(ctx: TermContext, visc_bound: float):
     if visc_bound < 0.0:
         raise ValueError("visc_bound must be >= 0")
-    VB = float(visc_bound)
-    SCALE_VB = VB != 1.0  # compiled in only when the wall's viscous terms are scaled
+    SCALE_VB = float(visc_bound) != 1.0  # compiled in only when the wall's viscous terms are scaled
+    VB = ctx.param("visc_bound", visc_bound)
 
     @numba.njit(cache=False, inline="always")
     def factor(a, j):
         vf = 1.0
         if SCALE_VB:
             if a.kind[j] != 0:
-                vf = VB
+                vf = a.prm[VB]
         return vf
 
     return factor
 
 
 def make_artificial_viscosity(ctx: TermContext, alpha: float, visc_bound: float = 1.0) -> Term:
-    AV2 = 2.0 * float(alpha) * float(ctx.c0) * float(ctx.h)
+    AV2 = ctx.param("alpha_2_c0_h", 2.0 * float(alpha) * float(ctx.c0) * float(ctx.h))
     factor = _wall_factor(ctx, visc_bound)
 
     @ctx.jit
     def artificial_viscosity(o, p, a):
         # Pi_ab = -alpha c0 mu_ab / rho_ab when v_ab.r_ab < 0 (branch-free)
-        return -(factor(a, p.j) * AV2 * min(p.dot_rr2, 0.0) / (o.rho + a.rho[p.j]))
+        return -(factor(a, p.j) * a.prm[AV2] * min(p.dot_rr2, 0.0) / (o.rho + a.rho[p.j]))
 
     return Term("artificial_viscosity", "pressure", artificial_viscosity)
 
 
 def make_laminar(ctx: TermContext, nu: float, visc_bound: float = 1.0) -> Term:
-    NU4 = 4.0 * float(nu)
+    NU4 = ctx.param("4_nu", 4.0 * float(nu))
     factor = _wall_factor(ctx, visc_bound)
 
     @ctx.jit
     def laminar(o, p, a):
-        vt = factor(a, p.j) * a.mass[p.j] * NU4 * p.fr * p.r2 * p.inv_r2e / (o.rho + a.rho[p.j])
+        vt = factor(a, p.j) * a.mass[p.j] * a.prm[NU4] * p.fr * p.r2 * p.inv_r2e / (o.rho + a.rho[p.j])
         return vt * p.dvx, vt * p.dvy, vt * p.dvz
 
     return Term("laminar", "force", laminar)
@@ -70,9 +70,13 @@ def make_sps(ctx: TermContext, *, dp: float, cs: float = 0.12, blin: float = 0.0
              period=None) -> Term:
     THREE, ZA = ctx.three, ctx.za
     NT = 6 if THREE else 3
-    SMAG = (float(cs) * float(dp)) ** 2
-    BLIN = (2.0 / 3.0) * float(blin) * float(dp) ** 2
+    SMAG = ctx.param("smagorinsky_cs_dp_2", (float(cs) * float(dp)) ** 2)
+    BLIN = ctx.param("2_3_blin_dp_2", (2.0 / 3.0) * float(blin) * float(dp) ** 2)
     f_ker = ctx.f
+
+    @numba.njit(cache=False, inline="always")
+    def support(data):
+        return data[4][P_SUPP2]
 
     @numba.njit(cache=False, inline="always")
     def not_self(o, j, a):
@@ -82,8 +86,8 @@ def make_sps(ctx: TermContext, *, dp: float, cs: float = 0.12, blin: float = 0.0
     def gradient(g, o, j, dx, dy, dz, r2, a):
         # o = (i, vx, vy, vz); g = (gxx, gxy, gxz, gyy, gyz, gzz): sum_b V_b v_ba (x) grad_a W_ab
         gxx, gxy, gxz, gyy, gyz, gzz = g
-        pos, vel, rho, mass = a
-        fr = f_ker(math.sqrt(r2))
+        pos, vel, rho, mass, prm = a
+        fr = f_ker(math.sqrt(r2), prm)
         vol = -mass[j] / rho[j]
         frx = fr * dx
         frz = fr * dz
@@ -104,10 +108,10 @@ def make_sps(ctx: TermContext, *, dp: float, cs: float = 0.12, blin: float = 0.0
             gzz += dvz * frz
         return gxx, gxy, gxz, gyy, gyz, gzz
 
-    fold = make_gather(gradient, ctx.dim, ctx.h, periodic_axis, period, skip=not_self).fold
+    fold = make_gather(gradient, ctx.dim, None, periodic_axis, period, skip=not_self, support=support).fold
 
     @kernel(parallel=True)
-    def sps_stress(pos, vel, rho, mass, kind, slot, segs, tau):
+    def sps_stress(pos, vel, rho, mass, kind, slot, segs, tau, prm):
         for i in prange(pos.shape[0]):
             for k in range(NT):
                 tau[i, k] = 0.0
@@ -116,11 +120,11 @@ def make_sps(ctx: TermContext, *, dp: float, cs: float = 0.12, blin: float = 0.0
             vyi = vel[i, 1] if THREE else 0.0
             yi = pos[i, 1] if THREE else 0.0
             gxx, gxy, gxz, gyy, gyz, gzz = fold((i, vel[i, 0], vyi, vel[i, ZA]), pos[i, 0], yi, pos[i, ZA], segs,
-                                                slot[i], pos, (0.0, 0.0, 0.0, 0.0, 0.0, 0.0), (pos, vel, rho, mass))
+                                                slot[i], pos, (0.0, 0.0, 0.0, 0.0, 0.0, 0.0), (pos, vel, rho, mass, prm))
             prr = 2.0 * (gxx * gxx + gyy * gyy + gzz * gzz) + gxy * gxy + gxz * gxz + gyz * gyz
-            visc_sps = SMAG * math.sqrt(prr)
+            visc_sps = prm[SMAG] * math.sqrt(prr)
             div_u = gxx + gyy + gzz
-            sumsps = -((2.0 / 3.0) * visc_sps * div_u + BLIN * prr)
+            sumsps = -((2.0 / 3.0) * visc_sps * div_u + prm[BLIN] * prr)
             one_rho = 1.0 / rho[i]
             two_v = 2.0 * visc_sps
             if THREE:

@@ -12,7 +12,7 @@ def make_xsph(ctx: TermContext) -> Term:
 
     @ctx.jit
     def xsph(o, p, a):
-        wf = a.mass[p.j] * w_ker(p.r) / (0.5 * (o.rho + a.rho[p.j]))
+        wf = a.mass[p.j] * w_ker(p.r, a.prm) / (0.5 * (o.rho + a.rho[p.j]))
         return -(wf * p.dvx), -(wf * p.dvy), -(wf * p.dvz)
 
     return Term("xsph", "xsph", xsph, fluid_only=True)
