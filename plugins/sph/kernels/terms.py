@@ -67,29 +67,29 @@ def cpu_jit(fn):
     return numba.njit(cache=False, inline="always")(fn)
 
 
+def _within_support(fn):
+    """``k(r, inv_h, c) = fn(r / h, c)`` inside the support 2h, 0 outside."""
+
+    @numba.njit(cache=False, inline="always")
+    def k(r, inv_h, c):
+        q = r * inv_h
+        if q >= 2.0:
+            return 0.0
+        return fn(q, c)
+
+    return k
+
+
 def runtime_kernel(kind: str):
     """``(w(r, prm), f(r, prm))``: the kernel ``kind``'s W and (dW/dr)/r with 1/h and the normalisations
     read from ``prm`` (slots ``P_INV_H``, ``P_W_ALPHA``, ``P_F_C``); 0 outside the support.
 
-    Not inlined by numba (LLVM inlines them): inlined into the pair loop at numba's level, a function
-    of an array made the rate kernel 9 times slower (59 ms against 6.5 ms for 9,384 particles, one
-    thread), left to LLVM it runs as fast as with the constants compiled in (5.5 ms)."""
+    The helper inlined into the pair loop takes scalars: the first version, which read the normalisation from
+    the array after its support test, made the rate kernel 9 times slower (59 ms against 6.5 ms for 9,384
+    particles, one thread); reading both numbers first and passing them on runs as fast as with the
+    constants compiled in."""
     cls = kernel_class(kind)
-    value, gradient = cls.value, cls.gradient
-
-    @numba.njit(cache=False, inline="always")
-    def w_of(r, inv_h, c):
-        q = r * inv_h
-        if q >= 2.0:
-            return 0.0
-        return value(q, c)
-
-    @numba.njit(cache=False, inline="always")
-    def f_of(r, inv_h, c):
-        q = r * inv_h
-        if q >= 2.0:
-            return 0.0
-        return gradient(q, c)
+    w_of, f_of = _within_support(cls.value), _within_support(cls.gradient)
 
     @numba.njit(cache=False, inline="always")
     def w(r, prm):
