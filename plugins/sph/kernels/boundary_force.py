@@ -22,7 +22,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from .eos import tait_B
+from .eos import tait_B, tait_pressure
 from .gather import make_gather
 from .jit import kernel
 from .terms import P_ETA2, P_H, Arrays, Own, TermContext, chain, make_pair_record, support2
@@ -36,7 +36,6 @@ def compose_boundary_force(ctx: TermContext, terms, periodic_axis=None, period=N
     INV_RHO0 = ctx.param("inv_rho0", 1.0 / ctx.rho0)
     B = ctx.param("tait_B", tait_B(ctx.rho0, ctx.c0, ctx.gamma))
     GAMMA = float(ctx.gamma)
-    SEVEN = GAMMA == 7.0  # the Tait pressure as eos.make_tait computes it
     prm = ctx.prm()
 
     @numba.njit(cache=False, inline="always")
@@ -56,13 +55,7 @@ def compose_boundary_force(ctx: TermContext, terms, periodic_axis=None, period=N
         vol = np.empty(n)
         for i in range(n):
             r = rho[i]
-            x = r * prm[INV_RHO0]
-            if SEVEN:
-                x2 = x * x
-                p = prm[B] * (x2 * x2 * x2 * x - 1.0)
-            else:
-                p = prm[B] * (x ** GAMMA - 1.0)
-            prho2[i] = p / (r * r)
+            prho2[i] = tait_pressure(r, prm[INV_RHO0], prm[B], GAMMA) / (r * r)
             vol[i] = mass[i] / r
         a = Arrays(pos, vel, rho, mass, kind, prho2, vol, np.empty((1, 1)), prm)
         power = 0.0

@@ -11,6 +11,7 @@ is the density whose Tait pressure equals rho0 g depth (the usual hydrostatic in
 """
 from __future__ import annotations
 
+import numba
 import numpy as np
 from numba import prange
 
@@ -22,6 +23,16 @@ def tait_B(rho0: float, c0: float, gamma: float = 7.0) -> float:
     return c0 * c0 * rho0 / gamma
 
 
+@numba.njit(cache=False, inline="always")
+def tait_pressure(rho, inv_rho0, b, gamma):
+    """B ((rho/rho0)^gamma - 1), by multiplications where gamma is 7 (a constant where the caller's is)."""
+    x = rho * inv_rho0
+    if gamma == 7.0:
+        x2 = x * x
+        return b * (x2 * x2 * x2 * x - 1.0)
+    return b * (x**gamma - 1.0)
+
+
 @memoize_factory
 def make_tait(rho0: float, c0: float, gamma: float = 7.0):
     RHO0 = float(rho0)
@@ -29,15 +40,10 @@ def make_tait(rho0: float, c0: float, gamma: float = 7.0):
     G = float(gamma)
     INV_G = 1.0 / G
     B = tait_B(RHO0, float(c0), G)
-    SEVEN = G == 7.0
 
     @kernel()
     def pressure(rho):
-        x = rho * INV_RHO0
-        if SEVEN:
-            x2 = x * x
-            return B * (x2 * x2 * x2 * x - 1.0)
-        return B * (x**G - 1.0)
+        return tait_pressure(rho, INV_RHO0, B, G)
 
     @kernel()
     def density(p):
