@@ -73,7 +73,10 @@ def hydrostatic(tmp_path_factory):
     return ds
 
 
-@pytest.mark.long(360)
+# Beyond CI's 45 minutes (issue 29): .ci/run's validation tier took 3,356 s on 2 cores with it
+# (2026-12-22, 15911e3, where it passed in 200 s); TSUNAMICASE_BEYOND_CI=1 runs it. CI keeps the
+# same checks on the same tank at H/dp 10 to 4 s (the next test) and the unit tier's columns.
+@pytest.mark.beyond_ci(200)
 def test_hydrostatic_pressure_and_rest(hydrostatic):
     assert float(hydrostatic.time[-1]) >= 10.0
     assert_at_rest(hydrostatic)

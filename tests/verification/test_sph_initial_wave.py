@@ -17,7 +17,10 @@ from tests.helpers.waves import solitary_errors
 H, H0 = 0.12, 0.4
 
 
-@pytest.mark.long(200)
+# Beyond CI's 45 minutes (issue 29): .ci/run's validation tier took 3,356 s on 2 cores with it
+# (2026-12-22, 15911e3, where it passed in 236 s); TSUNAMICASE_BEYOND_CI=1 runs it. The paddle-made
+# solitary wave of test_sph_waves.py, which CI runs, checks the same theory.
+@pytest.mark.beyond_ci(240)
 def test_initial_solitary_wave_travels_as_theory(tmp_path):
     code, ds = run_cached("solitary_initial_2d.yaml", (), str(tmp_path))
     assert code == 0

@@ -8,16 +8,17 @@ along the slope: R = (max_t x_s - x_ref) / 19.85, x_ref the still water's shorel
 the wave reaches it (see ``runup``). The reference is Lab_runup.txt's R/d at the run's H/d, by a
 straight line fitted to the measurements within +-0.01 (non-breaking) or +-0.05 (breaking) of it:
 the measurements scatter by about 10 % between repeated and neighbouring runs. Tolerance 15 % (the
-issue's). In CI, both with the Verlet integrator (one force evaluation a step, half the symplectic
-scheme's; solver.sph.verlet_steps): the non-breaking wave H/d = 0.04 at d/dp = 20 with mDBC, the
-wall function and a sound speed of 7 sqrt(g d) (NON_BREAKING), and the breaking wave H/d = 0.3 at
-d/dp = 30 with its swash held together (TENSILE) on the 6 m beach. Both pass. The breaking run-up
+issue's). Both rows with the Verlet integrator (one force evaluation a step, half the symplectic
+scheme's; solver.sph.verlet_steps): in CI the non-breaking wave H/d = 0.04 at d/dp = 20 with mDBC,
+the wall function and a sound speed of 7 sqrt(g d) (NON_BREAKING); beyond CI (its 1,773 s did not
+fit the 45 minutes) the breaking wave H/d = 0.3 at d/dp = 30 with its swash held together (TENSILE)
+on the 6 m beach. Both pass (2026-12-22). The breaking run-up
 is one favourable draw from a spread wider than the tolerance: the same run on beaches ending at
 4, 5, 7 and 8 m reads at least +29 %, +34.1 %, +20.8 % and -0.6 % (see BREAKING). Nor is it a
 converged one: at d/dp = 40 the same formulation overshoots by 39 % and 52 % (6 m and 5 m beaches).
 The symplectic scheme's d/dp = 30 mean over four beaches is +4.7 %, but it costs twice as much, and
 at d/dp = 40 it overshoots too, by 18.6-31.1 % on the 5, 6 and 7 m beaches. With
-TSUNAMICASE_BEYOND_CI=1: the breaking wave with the symplectic scheme at d/dp = 30 (passes) and at
+TSUNAMICASE_BEYOND_CI=1 also: the breaking wave with the symplectic scheme at d/dp = 30 (passes) and at
 d/dp = 20 with DBC alone (a strict expected failure, +16.4 %).
 """
 
@@ -98,11 +99,15 @@ VERLET = ("solver.sph.integrator=verlet",)
 # whichever the integrator.
 BREAKING = TENSILE + VERLET
 
+# The breaking row is beyond CI's 45 minutes (issue 29): .ci/run's validation tier took 3,356 s on 2
+# cores with it (2026-12-22, 15911e3, where it passed in 1,773 s, the tier's longest run);
+# TSUNAMICASE_BEYOND_CI=1 runs it. It is one favourable draw (BREAKING above), not a converged
+# agreement, so CI's time goes to the non-breaking row.
 # id: (the target in docs/validation/results.toml: H/d, the half width of the H/d window of the
 # reference fit, the tolerance; overrides; marks)
 RUNS = {
-    "0.04": ("runup_non_breaking", flume(0.012, 4.0, 0.015, 13.5, 3.0) + NON_BREAKING + VERLET, pytest.mark.long(400)),
-    "0.3": ("runup_breaking", flume(0.09, 2.0, 0.01, 10.0, 6.0) + BREAKING, pytest.mark.long(700)),
+    "0.04": ("runup_non_breaking", flume(0.012, 4.0, 0.015, 13.5, 3.0) + NON_BREAKING + VERLET, pytest.mark.long(990)),
+    "0.3": ("runup_breaking", flume(0.09, 2.0, 0.01, 10.0, 6.0) + BREAKING, pytest.mark.beyond_ci(1780)),
     "0.3-d30-tensile": ("runup_breaking", flume(0.09, 2.0, 0.01, 10.0, 6.0) + TENSILE, pytest.mark.beyond_ci(1400)),
     "0.3-d20": ("runup_breaking_d20", flume(0.09, 2.0, 0.015, 10.0, 4.0), pytest.mark.beyond_ci(550)),
 }

@@ -29,10 +29,12 @@ H0 = 0.4
 SOLITARY_RUNS = {0.3: (), 0.1: ("wave.solitary_piston.height=0.04", "time.end=4.6")}
 
 
+# H/h0 0.1 is beyond CI's 45 minutes (issue 29): .ci/run's validation tier took 3,356 s on 2 cores with
+# it (2026-12-22, 15911e3, where 0.3 passed in 341 s and 0.1 in 326 s); TSUNAMICASE_BEYOND_CI=1 runs it.
 # one test per H/h0 holding all its checks: under pytest-xdist each test may land on another worker,
 # and a run shared by several tests would be made once per worker
 @pytest.mark.parametrize("ratio", [pytest.param(0.3, marks=pytest.mark.long(350)),
-                                   pytest.param(0.1, marks=pytest.mark.long(400))])
+                                   pytest.param(0.1, marks=pytest.mark.beyond_ci(330))])
 def test_solitary_wave(ratio, tmp_path):
     code, ds = run_cached("solitary_flat_2d.yaml", SOLITARY_RUNS[ratio], str(tmp_path))
     assert code == 0
@@ -64,7 +66,10 @@ def regular_window(x_gauge, x0, x_wall, period, ramp, group_speed):
     return start, end
 
 
-@pytest.mark.long(700)
+# Beyond CI's 45 minutes (issue 29): .ci/run's validation tier took 3,356 s on 2 cores with it
+# (2026-12-22, 15911e3, where it passed in 657 s); TSUNAMICASE_BEYOND_CI=1 runs it. In CI the regular
+# waves of tests/stability/test_absorbing_flume.py run 100 periods, for stability, not height.
+@pytest.mark.beyond_ci(660)
 def test_regular_wave_height_after_ramp(tmp_path):
     w = REGULAR
     sets = (f"wave={{regular_piston: {{height: {w['height']}, period: {w['period']}, depth: {H0}, x0: 0.1, "
