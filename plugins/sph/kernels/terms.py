@@ -102,6 +102,15 @@ def runtime_kernel(kind: str):
     return w, f
 
 
+def kernel_numbers(kind: str, dim: int, h: float) -> dict:
+    """The numbers every runtime kernel function reads, in their slots' order (``P_INV_H`` .. ``P_ETA2``):
+    1/h, W's and (dW/dr)/r's normalisations, the squared support (2h)^2, h and eta^2 = 0.01 h^2."""
+    h = float(h)
+    alpha = kernel_alpha(kind, dim, h)
+    return {"inv_h": 1.0 / h, "w_alpha": alpha, "f_c": kernel_class(kind).grad_coefficient(alpha, 1.0 / (h * h)),
+            "supp2": (2.0 * h) ** 2, "h": h, "eta2": 0.01 * h * h}
+
+
 @numba.njit(cache=False, inline="always")
 def support2(a):
     """The squared support (2h)^2 of a rate function's arrays: the gathers' runtime support test."""
@@ -130,10 +139,7 @@ class TermContext:
     def for_run(cls, dim, kind, h, c0, rho0, gamma, dp):
         w, f = runtime_kernel(kind)
         ctx = cls(dim, float(h), float(c0), float(rho0), float(gamma), dp, kind, w, f)
-        k = kernel_class(kind)
-        alpha = kernel_alpha(kind, dim, h)
-        for name, v in (("inv_h", 1.0 / h), ("w_alpha", alpha), ("f_c", k.grad_coefficient(alpha, 1.0 / (h * h))),
-                        ("supp2", (2.0 * h) ** 2), ("h", h), ("eta2", ctx.eta2)):
+        for name, v in kernel_numbers(kind, dim, h).items():
             ctx.param(name, v)
         return ctx
 
