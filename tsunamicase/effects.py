@@ -36,6 +36,8 @@ _LIST = [
            ("flow.free_surface",), term=True),
     Effect("flow.riemann", "pressure and continuity fluxes from a low-dissipation Riemann solver (Zhang, Hu & "
            "Adams 2017)", ("flow.free_surface",), term=True),
+    Effect("flow.particle_shifting", "particle shifting: fluid particles moved down the gradient of the particle "
+           "concentration after each step (Lind et al. 2012)", ("flow.free_surface",), term=True),
     Effect("flow.damping_zone", "passive wave absorption: the fluid's velocity reduced in zones (Altomare et al. "
            "2017)", ("flow.free_surface",), term=True),
     Effect("probe.pressure", "pressure at named points and on face panels", ("flow.free_surface",)),

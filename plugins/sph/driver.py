@@ -10,7 +10,8 @@ sampled. A non-finite position, velocity or density stops the run at once with
 ``status=diverged``; so does a fluid density outside rho0 (1 +- ``density_guard``) and a time
 step below ``dt_floor`` x the starting step. Where a paddle moves, its work on the fluid is
 accumulated every step (``work_boundaries``, the energy budget's input; kernels/boundary_force.py);
-where the case declares damping zones their velocity factor follows every step (damping.py). The
+where the case declares damping zones their velocity factor follows every step (damping.py), and
+where it asks for particle shifting the shift does (kernels/shifting.py). The
 full state is checkpointed 30 s of wall time after the start, then at wall-clock intervals, on
 interruption (checked every step) and (the last good output's state) on divergence; ``--resume``
 continues from it bit for bit.
@@ -137,6 +138,14 @@ class SPHRun:
             from .damping import DampingZones
 
             self.damping = DampingZones(o.damping)
+        self.shifting = None
+        if "flow.particle_shifting" in effects:
+            from .kernels.shifting import ParticleShifting
+
+            sh = o.shifting
+            self.shifting = ParticleShifting(dim, o.kernel, self.h, coefficient=sh.coefficient,
+                                             threshold=sh.free_surface, max_shift=sh.max_shift * dp,
+                                             periodic_axis=pax, period=period)
 
     # ------------------------------------------------------------------ hooks
     def _move(self, t, state):
@@ -203,6 +212,7 @@ class SPHRun:
         attrs.update(self.boundary.attributes())
         attrs["viscosity_boundary_factor"] = self.boundary.viscous_factor()
         attrs["tensile_correction"] = float(self.opts.tensile_correction or 0.0)
+        attrs["shifting_coefficient"] = self.shifting.coefficient if self.shifting is not None else 0.0
         attrs["riemann_limiter"] = float(self.opts.riemann.limiter) if "flow.riemann" in self.effects else 0.0
         return build_dataset(self.scene, self.series, attrs)
 
@@ -284,6 +294,8 @@ class SPHRun:
                     st.dt = remaining
             t_before = st.t
             self.integrator.step(st)
+            if self.shifting is not None:
+                self.shifting.apply(st, self.evaluator.sort_by_cell(st), st.t - t_before)
             if self.damping is not None:
                 self.damping.apply(st, st.t - t_before)
             if first_step_s is None:

@@ -141,7 +141,12 @@ class ForceEvaluator:
         return b
 
     def neighbours(self, state: ParticleState) -> CellList:
-        """Wrap periodic positions, rebuild the cell list and reorder ``state`` by cell."""
+        """Wrap periodic positions, rebuild the cell list and reorder ``state`` by cell (a boundary's
+        evaluator adds what it sets at each rebuild, e.g. mDBC's ghost densities)."""
+        return self.sort_by_cell(state)
+
+    def sort_by_cell(self, state: ParticleState) -> CellList:
+        """Wrap periodic positions, rebuild the cell list and reorder ``state`` by cell, nothing else."""
         if self.grid.wrap is not None:
             self.grid.wrap(state.pos)
         cl = self.grid.build(state.pos)

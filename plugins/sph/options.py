@@ -41,6 +41,15 @@ class DampingZone(Strict):
                                     "(Altomare et al. 2017; DualSPHysics' redumax) [s-1]")
 
 
+class Shifting(Strict):
+    coefficient: PositiveFloat = Field(2.0, description="A of the shift -A h |v| dt grad C (Skillen et al. 2013; "
+                                       "DualSPHysics' ShiftCoef -2) [1]")
+    free_surface: float | None = Field(None, ge=0, description="threshold of the divergence of position under which "
+                                       "a particle is at the free surface and is not shifted, with a linear ramp "
+                                       "above it (DualSPHysics' ShiftTFS); null: 1.5 in 2-D, 2.75 in 3-D [1]")
+    max_shift: PositiveFloat = Field(0.1, description="the longest shift in one step [dp]")
+
+
 class SPHOptions(Strict):
     kernel: Literal["wendland", "cubic"] = Field("wendland", description="smoothing kernel")
     integrator: Literal["symplectic", "verlet"] = Field("symplectic", description="time integrator")
@@ -83,6 +92,9 @@ class SPHOptions(Strict):
                                     "pressure gradient and the continuity equation: {} for its defaults; null: off")
     damping: list[DampingZone] = Field(default_factory=list, description="passive wave absorption: zones "
                                        "where the fluid's velocity is reduced each step (damping.py); [] none")
+    shifting: Shifting | None = Field(None, description="particle shifting after each step: fluid particles move "
+                                      "down the gradient of the particle concentration (Lind et al. 2012, "
+                                      "kernels/shifting.py): {} for its defaults; null: off")
     tensile_correction: float | None = Field(None, ge=0, description="Monaghan's (2000) artificial pressure "
                                              "against the tensile instability: epsilon of R = eps |P|/rho^2 for "
                                              "negative pressures, 0.2 in his paper [1]; null: off")
@@ -128,6 +140,9 @@ def effects_from(o: SPHOptions, spec) -> list[tuple[str, str]]:
         out.append(("flow.wall_function", "solver.sph.wall_function = true"))
     if o.tensile_correction:
         out.append(("flow.tensile_correction", f"solver.sph.tensile_correction = {o.tensile_correction}"))
+    if o.shifting is not None:
+        out.append(("flow.particle_shifting", f"solver.sph.shifting = {{coefficient: {o.shifting.coefficient:g}, "
+                                              f"max_shift: {o.shifting.max_shift:g}}}"))
     if o.riemann is not None:
         out.append(("flow.riemann", f"solver.sph.riemann = {{limiter: {o.riemann.limiter:g}, hydrostatic: "
                                     f"{str(o.riemann.hydrostatic).lower()}}}"))
