@@ -25,9 +25,11 @@ VISCOSITY = {"artificial": {"artificial": 0.01}, "laminar_sps": {"artificial": N
 BUCHNER = ROOT.parent / "shared" / "data" / "buchner_2002_dambreak_wall_pressure" / \
     "trixiparticles_exp_pressure_sensor_P1.csv"
 WALL_GRID = {"resolution.dp": [0.04, 0.02, 0.01], "solver.sph.boundary": ["dbc", "mdbc"]}
+WALL_SETS = ["time.end=1.2", "solver.sph.shifting=null"]  # as measured, before the case took shifting
 WALL_READING = ("Buchner's P1 (z = 0.16 m) on the far wall, impulse over 0.5 s after arrival (compare's "
                 "definitions; the case declares the 20 Hz filter). Only the spacing and the wall model are "
-                "swept here: the sound speed, the Riemann fluxes and the sensor are measured in "
+                "swept here, without the case's particle shifting (measured before the case took it): the "
+                "sound speed, the Riemann fluxes, the sensor and the shifting are measured in "
                 "docs/validation/dam_breaks.md. The SPH impact at P1 is too weak at every spacing and with "
                 "either wall: with mDBC its impulse converges towards the experiment's as dp shrinks (-65, -44, "
                 "-31 %), with DBC it does not (-37, -67, -59 %); use mDBC, and read the P1 impulse as a lower "
@@ -48,14 +50,14 @@ QUANTITIES = {
         "discretisation error against the finest run of the same formulation, and read the second as the "
         "model's error against this experiment."),
     "Buchner P1 impulse": (
-        "dambreak_wall_2d.yaml", ["time.end=1.2"], "pressure:P1:impulse", BUCHNER, math.sqrt(0.6 / 9.81),
+        "dambreak_wall_2d.yaml", WALL_SETS, "pressure:P1:impulse", BUCHNER, math.sqrt(0.6 / 9.81),
         1000 * 9.81 * 0.6, "Buchner (2002) P1, the impulse of the record over the same window", WALL_READING,
         WALL_GRID),
     "Buchner P1 filtered peak": (
-        "dambreak_wall_2d.yaml", ["time.end=1.2"], "pressure:P1:peak_filtered", BUCHNER, math.sqrt(0.6 / 9.81),
+        "dambreak_wall_2d.yaml", WALL_SETS, "pressure:P1:peak_filtered", BUCHNER, math.sqrt(0.6 / 9.81),
         1000 * 9.81 * 0.6, "Buchner (2002) P1 after the same 20 Hz filter", WALL_READING, WALL_GRID),
     "wall-force impulse": (
-        "dambreak_wall_2d.yaml", ["time.end=1.2"], "force:tank.xmax:impulse", None, 1.0, 1.0,
+        "dambreak_wall_2d.yaml", WALL_SETS, "force:tank.xmax:impulse", None, 1.0, 1.0,
         "no measured force: the finest run only", "The force on the far wall per metre of width, "
         "the sum of its panel's pressures; its impulse over 0.5 s after arrival.", WALL_GRID),
 }

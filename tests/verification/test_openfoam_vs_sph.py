@@ -7,12 +7,11 @@ Impulses over [arrival, arrival + 0.5 s] (arrival at 10 % of the OpenFOAM series
 20 Hz-filtered peak), of P1 and of the force on the wall.
 
 Target: within 25 % of each other. Measured on 2026-12-13 with the SPH driver of that
-day (it was changing): over 2 s, P1 889 (SPH) against 1405 Pa s (OpenFOAM), -37 %, wall
-force 240 against 395 N s/m, -39 %; over 1.2 s, P1 536 against 1394 Pa s. SPH's P1 is
-noisy at this resolution (swings of +-2.5 kPa) and sits near 1.7-2.0 kPa on the plateau
-where OpenFOAM and Buchner's measurement give 3.0-3.3 kPa. Until the SPH side closes that
-gap the 25 % checks are expected failures (non-strict: they turn XPASS when met); the
-sanity check on the wall force (same sign, within a factor of 2) must pass.
+day (no particle shifting): over 1.2 s, P1 -36 %, wall force -15 %; SPH's P1 sat near
+1.7-2.0 kPa on the plateau where OpenFOAM and Buchner's measurement give 3.0-3.3 kPa, and
+the P1 check was a strict expected failure. With the case's particle shifting (since
+2026-12-25, docs/sph.md): P1 1202 against 1394 Pa s (-14 %), wall force 406 against 392 N s/m
+(+4 %); both checks pass. On the whole wall profile see docs/validation/dam_breaks.md.
 """
 
 from __future__ import annotations
@@ -67,9 +66,9 @@ def test_wall_force_same_order(impulses, capsys):
 
 
 @pytest.mark.parametrize("name", [
-    # measured with mDBC at dp = 0.02 (2026-12-13): wall force -15 %; P1 -36 % (with DBC: -37 to -62 %
-    # at P1 and -39 % on the force). P1 stays an expected failure until SPH's first impact is fixed
-    pytest.param("P1", marks=pytest.mark.xfail(strict=True, reason="SPH reads low at P1: -36 % (docs/validation/)")),
+    # measured with mDBC and particle shifting at dp = 0.02 (2026-12-25): P1 -14 %, wall force +4 %;
+    # without shifting (2026-12-13) P1 -36 % and the force -15 % (with DBC: -37 to -62 % and -39 %)
+    "P1",
     "tank.xmax",
 ])
 def test_impulse_within_tolerance(impulses, name):

@@ -134,7 +134,8 @@ def test_wall_impact_is_stable(wall):
     assert float(wall.mass.min()) >= float(wall.mass[0]) - float(wall.n_outside.max()) * m_particle - 1e-9
     assert float(wall.mass[-1]) == pytest.approx(float(wall.mass[0]), abs=float(wall.n_outside[-1]) * m_particle + 1e-9)
     # bounded density: inside DualSPHysics' RhopOut window (700-1300 kg/m3, beyond which it drops a
-    # particle as lost); measured peak 10.1 % at the impact (CI resolution), under 1 % before it
+    # particle as lost); measured peak 10.7 % at the impact (CI resolution; 10.1 % without particle
+    # shifting), 1.3 % before it
     dev = wall.density_deviation_max.values
     assert dev.max() < 0.3
     assert dev[wall.time.values < 0.4].max() < 0.02
@@ -151,10 +152,11 @@ def test_wall_pressure_against_buchner(wall, data_dir):
     P = wall.pressure.sel(probe="P1").values / (1000 * G * H)
     ta_e, pk_e, imp_e = impact_metrics(ref[:, 0], ref[:, 1])
     ta_s, pk_s, imp_s = impact_metrics(T, P)
-    # measured with mDBC at H/dp = 30 (CI): arrival 2.73 vs 2.49, raw peak 0.96 vs 0.88 (0.91 before
-    # the probe's wet limit counted the wall's share of its support, measure.py), impulse over the
-    # first impact (2 time units after arrival) 0.57 vs 1.085 (-47 %); at H/dp = 60: 2.63, 1.09, 0.65
-    # (-40 %). SPH's run-up layer at P1 is too thin at these resolutions (docs/validation/).
+    # measured with mDBC and the case's particle shifting at H/dp = 30 (CI; 2026-12-25,
+    # benchmarks/wall_pressure_signal.py): arrival 2.72 vs 2.49, raw peak 0.72 vs 0.88, impulse over
+    # the first impact (2 time units after arrival) 0.74 vs 1.085 (-32 %); at H/dp = 60: 2.66, 0.80,
+    # 0.85 (-22 %). Without shifting: 2.73, 0.71, 0.57 (-47 %) and 2.63, 0.77, 0.66 (-39 %).
+    # SPH's run-up layer at P1 is too thin at these resolutions (docs/validation/).
     assert abs(ta_s - ta_e) <= 0.3  # 12 % of the arrival time
     assert 0.5 <= pk_s / pk_e <= 2.0  # raw impact peaks do not converge; only their order is checked
     lo, hi = tolerance("buchner_p1_impulse")
