@@ -49,6 +49,12 @@ CONFIGS = {
     "dp30_riemann_1k": (30, 1000, RIEMANN),
     "dp30_riemann_c20_1k": (30, 1000, RIEMANN + ["solver.sph.coef_sound=20"]),
     "dp60_riemann_1k": (60, 1000, RIEMANN),
+    # particle shifting (kernels/shifting.py; Lind et al. 2012 in DualSPHysics' form, A = 2), the case's
+    # since 2026-12-25
+    "dp30_shift_1k": (30, 1000, ["solver.sph.shifting={}"]),
+    "dp30_shift_c20_1k": (30, 1000, ["solver.sph.shifting={}", "solver.sph.coef_sound=20"]),
+    "dp60_shift_1k": (60, 1000, ["solver.sph.shifting={}"]),
+    "dp60_shift_c20_1k": (60, 1000, ["solver.sph.shifting={}", "solver.sph.coef_sound=20"]),
 }
 
 
@@ -56,12 +62,12 @@ def sets_for(hdp: int, rate: float, extra: list[str]) -> list[str]:
     sensor = f"{{diameter: 0.009, rate: {rate:g}}}"
     return [f"resolution.dp={H / hdp:.6g}", "time.end=1.2",
             f"requests.pressure=[{{name: P1, at: [3.22, 0.16], sensor: {sensor}}}]", "requests.force=[]",
-            *extra]
+            "solver.sph.shifting=null", *extra]  # the case's shifting only where a row asks for it
 
 
 def run(name: str, out: Path) -> None:
     hdp, rate, extra = CONFIGS[name]
-    args = [str(ROOT / ".venv" / "bin" / "tsunamicase"), "run", str(ROOT / "cases" / "dambreak_wall_2d.yaml"),
+    args = [sys.executable, "-m", "tsunamicase", "run", str(ROOT / "cases" / "dambreak_wall_2d.yaml"),
             "--out", str(out / name), "--overwrite", "-q", "--threads", "1"]
     for s in sets_for(hdp, rate, extra):
         args += ["--set", s]
@@ -120,7 +126,8 @@ def main(argv=None) -> int:
         Ts, Ps = ds.sensor_time.values * scale_t, ds.sensor_pressure.sel(sensor="P1").values / (RHO * G * H)
         hdp, rate, extra = CONFIGS[n]
         form = f"H/dp {hdp}, coef_sound {ds.attrs.get('c0', 0) / math.sqrt(G * H):.0f}" + \
-            (", Riemann" if ds.attrs.get("riemann_limiter", 0) else "")
+            (", Riemann" if ds.attrs.get("riemann_limiter", 0) else "") + \
+            (", shifting" if ds.attrs.get("shifting_coefficient", 0) else "")
         fr = ds.front_position.values
         hit = f"{T[int(np.argmax(fr >= 3.22 - 2 * H / hdp))]:.2f}"  # the surge front within 2 dp of the wall
         rows.append((form, "point (2.5 ms)", hit, metrics(T, P, fc, dry_of=P), wall, int(ds.attrs["n_steps"])))
