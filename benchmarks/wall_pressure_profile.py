@@ -11,7 +11,9 @@ tests/verification/test_openfoam_vs_sph.py, and 1 and 2) on the same scene is th
 test does (tsunamicase.signals): the arrival is where the 20 Hz filtered OpenFOAM series first reaches
 10 % of its filtered peak (one level for both solvers), the impulse the raw series' integral over 0.5 s
 from each series' own arrival. Prints a Markdown table (impulse per height, SPH / OpenFOAM - 1) and
-writes it to OUT/wall_pressure_profile.md; "wall" is each run's own wall time, one thread each.
+writes it to OUT/wall_pressure_profile.md, with the worst and mean |deviation| over the heights and
+the impulse summed over them (a stand-in for the wall-force impulse below 0.31 m); "wall" is each
+run's own wall time, one thread each.
 """
 
 from __future__ import annotations
@@ -103,9 +105,13 @@ def main(argv=None) -> int:
     for k, z in enumerate(HEIGHTS):
         cells = [f"{ref[k]:.0f}" if n == a.ref else f"{imp[n][k] / ref[k] - 1:+.0%}" for n in ds]
         lines.append(f"| {z:.2f} | " + " | ".join(cells) + " |")
-    worst = ["worst |dev|"] + ["" if n == a.ref else f"{np.max(np.abs(np.array(imp[n]) / ref - 1)):.0%}"
-                               for n in ds]
-    lines.append("| " + " | ".join(worst) + " |")
+    dev = {n: np.array(imp[n]) / ref - 1 for n in ds if n != a.ref}
+    # the sum over the heights stands in for the wall-force impulse below 0.31 m
+    for label, f in (("worst", lambda d: np.max(np.abs(d))), ("mean of \\|dev\\|", lambda d: np.mean(np.abs(d))),
+                     ("sum over the heights", lambda d: np.sum(ref * d) / np.sum(ref))):
+        cells = ["" if n == a.ref else (f"{f(dev[n]):+.0%}" if label.startswith("sum") else f"{f(dev[n]):.0%}")
+                 for n in ds]
+        lines.append(f"| {label} | " + " | ".join(cells) + " |")
     lines.append("| wall [s] | " + " | ".join(f"{wall_time(d):.0f}" for d in ds.values()) + " |")
     text = "\n".join(lines)
     print(text)
