@@ -44,6 +44,7 @@ _LIST = [
     Effect("probe.sensor", "pressure read as a transducer does: averaged over its face and over each sampling "
            "interval", ("probe.pressure",), term=True),
     Effect("probe.elevation", "free-surface elevation at gauges", ("flow.free_surface",)),
+    Effect("probe.runup", "run-up: how high the water stands up a vertical face", ("flow.free_surface",)),
     Effect("probe.velocity", "velocity at probes", ("flow.free_surface",)),
     Effect("probe.front", "surge-front position", ("flow.free_surface",)),
     Effect("load.surface_pressure", "pressure panels on a structure's faces (the input of FE)", ("probe.pressure",)),

@@ -31,6 +31,11 @@ VARIABLES: dict[str, tuple[tuple[str, ...], str, str]] = {
     "inundation_depth": (("time", "gauge"), "m", "water depth above the local ground at the gauge, 0 when dry"),
     "gauge_ground": (("gauge",), "m", "elevation of the ground (bed) under the gauge"),
     "gauge_position": (("gauge", "haxis"), "m", "horizontal position of the gauge line"),
+    "runup": (("time", "runup_line"), "m", "run-up: the top of the water standing up the face above still "
+              "water, NaN where the line is dry"),
+    "runup_max": (("runup_line",), "m", "the highest run-up over the run"),
+    "runup_max_time": (("runup_line",), "s", "when the run-up was highest"),
+    "runup_position": (("runup_line", "axis"), "m", "the foot of the run-up line on the face"),
     "velocity": (("time", "vprobe", "axis"), "m s-1", "fluid velocity at probes"),
     "vprobe_position": (("vprobe", "axis"), "m", "velocity probe position"),
     "force": (("time", "surface"), "N", "force on the face along its inward normal, sum of p*A"),

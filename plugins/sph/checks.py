@@ -10,7 +10,12 @@ from .options import SPHOptions
 
 def check_input(scene, effects, options: dict) -> list[tuple[str, str]]:
     o = SPHOptions.model_validate(options or {})
-    return _damping_problems(scene, o.damping) if "flow.damping_zone" in effects else []
+    out = _damping_problems(scene, o.damping) if "flow.damping_zone" in effects else []
+    if "probe.runup" in effects:
+        from .runup import resolve_lines
+
+        out += resolve_lines(scene, getattr(scene.spec.requests, "runup", None))[1]
+    return out
 
 
 def _damping_problems(scene, zones) -> list[tuple[str, str]]:

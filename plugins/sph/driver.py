@@ -214,7 +214,7 @@ class SPHRun:
         attrs["tensile_correction"] = float(self.opts.tensile_correction or 0.0)
         attrs["shifting_coefficient"] = self.shifting.coefficient if self.shifting is not None else 0.0
         attrs["riemann_limiter"] = float(self.opts.riemann.limiter) if "flow.riemann" in self.effects else 0.0
-        return build_dataset(self.scene, self.series, attrs)
+        return build_dataset(self.scene, self.series, attrs, runup=self.measure.runup)
 
     # ------------------------------------------------------------------ checkpoints
     def _ckpt_path(self) -> Path:

@@ -51,8 +51,13 @@ class Measurements:
         self.n_gauge = len(scene.gauges.names) if "probe.elevation" in effects else 0
         self.front = "probe.front" in effects and scene.front_axis is not None
         self.want_force = "load.surface_force" in effects and bool(scene.surfaces)
+        self.runup = None
+        if "probe.runup" in effects:
+            from .runup import resolve_lines
+
+            self.runup, _ = resolve_lines(scene, getattr(scene.spec.requests, "runup", None))
         self.sample = self.elev = None
-        if self.n_probe or self.n_vprobe or self.n_gauge or self.n_sensor:
+        if self.n_probe or self.n_vprobe or self.n_gauge or self.n_sensor or self.runup is not None:
             self.sample, _, self.elev = make_interpolator(scene.dim, kernel_kind, h, grid.periodic_axis, grid.period)
         pr = scene.probes
         self.points = (pr.position + probe_offset * scene.dp * pr.normal) if self.n_probe else np.zeros((0, self.dim))
@@ -72,14 +77,25 @@ class Measurements:
             self.g_pos = np.ascontiguousarray(g.position, float)
         self.surface_names = list(scene.surfaces) if self.want_force else []
 
-    def _sample_wet(self, pts, state, press, cells) -> tuple[np.ndarray, np.ndarray]:
-        """Shepard-normalised pressure (P,) and velocity (P, dim) at pts, 0 where the point is dry."""
+    def _sample_wet(self, pts, state, press, cells, sums: bool = False):
+        """Shepard-normalised pressure (P,) and velocity (P, dim) at pts, 0 where the point is dry; with
+        ``sums`` also the fluid and the boundary kernel sums (P,) of the wet rule."""
         g = self.grid
         n = pts.shape[0]
         p, v, ks, solid = np.zeros(n), np.zeros((n, self.dim)), np.zeros(n), np.zeros(n)
         self.sample(pts, state.pos, state.vel, state.rho, press, state.mass, state.kind, cells.cell_start,
                     cells.cell_end, g.lo, g.inv_cell, g.ncell, self.kc_limit, OPEN_SHARE_MIN, p, v, ks, solid)
-        return p, v
+        return (p, v, ks, solid) if sums else (p, v)
+
+    def _runup(self, state, press, cells) -> np.ndarray:
+        """Each run-up line's reading (runup.py), from the probes' wet rule at its samples."""
+        from .runup import tops
+
+        ln = self.runup
+        *_, ks, solid = self._sample_wet(np.ascontiguousarray(ln.points.reshape(-1, self.dim)), state, press, cells,
+                                         sums=True)
+        margin = ks - self.kc_limit * np.maximum(1.0 - solid, OPEN_SHARE_MIN)
+        return tops(ln, margin.reshape(ln.points.shape[:2]))
 
     def sensors(self, state, press, cells) -> np.ndarray:
         """Each sensor's pressure averaged over its face (S,), its dry points reading 0."""
@@ -104,6 +120,8 @@ class Measurements:
             self.elev(self.g_pos, self.g_z0, self.g_z1, 0.5 * self.scene.dp, state.pos, state.rho, state.mass,
                       state.kind, cells.cell_start, cells.cell_end, g.lo, g.inv_cell, g.ncell, SURFACE_THRESHOLD, z)
             out["elevation"] = z - self.scene.gauges.still_level
+        if self.runup is not None:
+            out["runup"] = self._runup(state, press, cells)
         fl = state.kind == 0
         pos, vel, m = state.pos[fl], state.vel[fl], state.mass[fl]
         if self.front:
