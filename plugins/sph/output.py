@@ -46,15 +46,15 @@ def build_dataset(scene, series: dict[str, list], attrs: dict, runup=None) -> xr
                                           still_water_level=scene.gauges.still_level)
         data_vars["gauge_position"] = variable("gauge_position", scene.gauges.position, dim)
     if "runup" in series and runup is not None:
+        from .runup import highest
+
         ln = runup
         coords["runup_line"] = list(ln.names)
         r = stack("runup", (len(ln.names),))
         data_vars["runup"] = variable("runup", r, dim, still_water_level=ln.still_level)
-        some = np.any(np.isfinite(r), axis=0) if len(t) else np.zeros(len(ln.names), bool)
-        k = np.where(some, np.argmax(np.where(np.isfinite(r), r, -np.inf), axis=0), 0)
-        data_vars["runup_max"] = variable("runup_max", np.where(some, r[k, np.arange(len(ln.names))], np.nan), dim)
-        data_vars["runup_max_time"] = variable("runup_max_time", np.where(some, t[k], np.nan) if len(t) else
-                                               np.full(len(ln.names), np.nan), dim)
+        top, when = highest(t, r)
+        data_vars["runup_max"] = variable("runup_max", top, dim)
+        data_vars["runup_max_time"] = variable("runup_max_time", when, dim)
         data_vars["runup_position"] = variable("runup_position", ln.foot, dim)
     if "velocity" in series:
         coords["vprobe"] = list(scene.vprobe_names)

@@ -132,3 +132,14 @@ def tops(lines: Lines, margin: np.ndarray) -> np.ndarray:
             z += lines.dz * m[k] / (m[k] - m[k + 1])
         out[li] = z - lines.still_level
     return out
+
+
+def highest(t: np.ndarray, r: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The highest run-up of each line over the outputs (L,) and its time (L,), NaN for a line never wet."""
+    top, when = np.full(r.shape[1], np.nan), np.full(r.shape[1], np.nan)
+    for li in range(r.shape[1]):
+        ok = np.flatnonzero(np.isfinite(r[:, li]))
+        if ok.size:
+            k = ok[np.argmax(r[ok, li])]
+            top[li], when[li] = r[k, li], t[k]
+    return top, when
