@@ -55,6 +55,7 @@ CONFIGS = {
     "dp30_shift_c20_1k": (30, 1000, ["solver.sph.shifting={}", "solver.sph.coef_sound=20"]),
     "dp60_shift_1k": (60, 1000, ["solver.sph.shifting={}"]),
     "dp60_shift_c20_1k": (60, 1000, ["solver.sph.shifting={}", "solver.sph.coef_sound=20"]),
+    "dp120_shift_1k": (120, 1000, ["solver.sph.shifting={}"]),
 }
 
 
