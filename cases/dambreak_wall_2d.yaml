@@ -30,6 +30,6 @@ requests:
 filter: {lowpass_hz: 20.0}
 # Particle shifting (docs/sph.md): keeps the sheet running up the wall evenly spaced; measured in
 # docs/validation/dam_breaks.md, it takes the P1 impulse from -47 % to -32 % of Buchner's at H/dp 30 and
-# from -39 % to -22 % at H/dp 60 (--set solver.sph.shifting=null for the run without it).
+# from -39 % to -22 % at H/dp 60; -4 % at H/dp 120 (--set solver.sph.shifting=null for the run without it).
 solver:
   sph: {viscosity: {artificial: 0.01}, density_diffusion: 0.1, boundary: mdbc, shifting: {}}
