@@ -9,11 +9,12 @@ support the walls leave open, 0.5 (1 - S_s), so the wall and the floor that cut 
 make full water read dry. The reading is the top of the lowest wet stretch, scanning up from the
 foot (water above a dry gap is a splash against the face, not run-up), refined linearly between the
 last wet and the first dry sample, above the still-water level: ``runup(time, runup_line)`` [m],
-NaN where the line is dry; water over the face's top reads the last sample, within dp/2 under it. ``runup_max`` and ``runup_max_time`` are its highest value and when.
+NaN where the line is dry; water over the face's top reads the last sample, within dp/2 under it.
+``runup_max`` and ``runup_max_time`` are its highest value and when.
 
 The elevation gauges (``requests.elevation``) keep the plain rule S_f >= 0.5: within 2h of a wall
-they read low, since the wall holds part of their support (tests/unit/test_sph_runup_lines.py measures
-it); a run-up line is what measures at a wall.
+they read low, since the wall holds part of their support (tests/unit/test_sph_runup_lines.py
+measures it); a run-up line is what measures at a wall.
 """
 
 from __future__ import annotations
@@ -57,8 +58,13 @@ def resolve_lines(scene, requests: list[RunupLine] | None) -> tuple[Lines, list[
     if scene.tank is not None:
         by_name["tank"] = scene.tank
     out, problems, lines = Lines(dz=0.5 * dp, still_level=float(scene.gauges.still_level)), [], []
+    seen: set[str] = set()
     for i, ln in enumerate(requests or []):
         key = f"requests.runup.{i}"
+        if ln.name in seen:
+            problems.append((key + ".name", f"a second run-up line named '{ln.name}': names must differ"))
+            continue
+        seen.add(ln.name)
         ss = by_name.get(ln.structure)
         if ss is None:
             problems.append((key + ".structure", f"no structure named '{ln.structure}' (have {sorted(by_name)})"))

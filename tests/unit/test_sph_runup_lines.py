@@ -67,6 +67,7 @@ def test_the_dam_break_runs_up_the_far_wall_after_it_arrives(tmp_path):
     ("[{name: R, face: zmin}]", "requests.runup.0.face"),  # the floor is not a vertical face
     ("[{name: R, face: xmax, at: [3.0, 0.1]}]", "requests.runup.0.at"),  # no 'at' in 2-D
     ("[{name: R, face: xmax, height: 1}]", "requests.runup.0.height"),
+    ("[{name: R, face: xmax}, {name: R, face: xmin}]", "requests.runup.1.name"),
 ])
 def test_bad_runup_lines_name_their_key(runup, key, cases_dir):
     res = CliRunner().invoke(app, ["validate", str(cases_dir / "dambreak_wall_2d.yaml"), "--set",
