@@ -27,6 +27,7 @@ the runtime kernel's numbers (``terms.TermContext.for_run(...).prm()``), ``coef_
 from __future__ import annotations
 
 import math
+from collections import namedtuple
 
 import numba
 import numpy as np
@@ -35,15 +36,15 @@ from numba import prange
 from ._memo import memoize_factory
 from .gather import make_gather
 from .jit import kernel
-from .terms import P_SUPP2, kernel_numbers, runtime_kernel
+from .terms import kernel_numbers, runtime_kernel, support2
 
 # DualSPHysics' free-surface thresholds of div r (ShiftTFS)
 FREE_SURFACE_THRESHOLD = {2: 1.5, 3: 2.75}
 
 
-@numba.njit(cache=False, inline="always")
-def _support2(data):
-    return data[-1][P_SUPP2]
+# what the pair reads: the neighbours' density and mass, the runtime kernel's numbers (``support2``
+# reads the support from ``prm`` as the rates' gathers do)
+Data = namedtuple("Data", "rho mass prm")
 
 
 @memoize_factory
@@ -55,17 +56,16 @@ def make_shifting(dim: int, kernel_kind: str = "wendland", periodic_axis: int | 
 
     @numba.njit(cache=False, inline="always")
     def pair(acc, own, j, dx, dy, dz, r2, data):
-        rho, mass, prm = data
         # V_b (dW/dr)/r: grad_a W_ab = fr r_ab, (dx, dy, dz) = r_a - r_b
-        fv = f_ker(math.sqrt(r2), prm) * mass[j] / rho[j]
+        fv = f_ker(math.sqrt(r2), data.prm) * data.mass[j] / data.rho[j]
         return acc[0] + fv * dx, acc[1] + fv * dy, acc[2] + fv * dz, acc[3] - fv * r2
 
-    fold = make_gather(pair, dim, None, periodic_axis, period, support=_support2).fold
+    fold = make_gather(pair, dim, None, periodic_axis, period, support=support2).fold
 
     @kernel(parallel=True)
     def shift(pos, vel, rho, mass, kind, slot, segs, prm, coef_dt, threshold, max_shift, disp):
         n = pos.shape[0]
-        data = (rho, mass, prm)
+        data = Data(rho, mass, prm)
         full = float(dim) - threshold
         for i in prange(n):
             for d in range(dim):
